@@ -20,6 +20,7 @@ quadmpc_add_library(solver
     src/solver_ddp.cpp
     src/solver_fddp.cpp
     src/state.cpp
+    src/transition_products.cpp
     src/warm_start.cpp
     src/multibody/state_multibody.cpp
     src/multibody/shared_data.cpp

@@ -13,7 +13,8 @@ CostData::CostData(const CostModelResidual& model, DataCollectorAbstract* shared
       residual(model.residual().createData(shared)),
       activation(model.activation().createData()),
       ArrRx(Eigen::MatrixXd::Zero(model.residual().nr(), model.state().ndx())),
-      ArrRu(Eigen::MatrixXd::Zero(model.residual().nr(), model.nu())) {}
+      ArrRu(Eigen::MatrixXd::Zero(model.residual().nr(), model.nu())),
+      support(model.residual().derivativeSupport()) {}
 
 CostModelResidual::CostModelResidual(std::shared_ptr<ResidualModelAbstract> residual,
                                      std::shared_ptr<ActivationModelAbstract> activation)

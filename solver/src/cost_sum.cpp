@@ -64,12 +64,33 @@ void CostSum::calcDiff(CostSumData& data, ConstVectorRef x, ConstVectorRef u) co
     if (!t.active) continue;
     CostData& d = *data.terms[i];
     t.cost->calcDiff(d, x, u);
-    data.Lx.noalias() += t.weight * d.Lx;
-    data.Lu.noalias() += t.weight * d.Lu;
-    data.Lxx.noalias() += t.weight * d.Lxx;
-    data.Luu.noalias() += t.weight * d.Luu;
-    data.Lxu.noalias() += t.weight * d.Lxu;
+    addWeighted(t.weight, d, data);
   }
+}
+
+// Only where the term's derivatives can be nonzero: most terms touch a block of Lxx or a
+// diagonal, and whole ndx × ndx sums per term were a large share of the cost derivatives.
+void CostSum::addWeighted(double w, const CostData& d, CostSumData& data) const {
+  const DerivativeSupport& s = d.support;
+  const int n = s.x_block;
+  if (n > 0) {
+    data.Lx.head(n).noalias() += w * d.Lx.head(n);
+    data.Lxx.topLeftCorner(n, n).noalias() += w * d.Lxx.topLeftCorner(n, n);
+  }
+  if (s.x_diagonal) {
+    const int rest = static_cast<int>(d.Lx.size()) - n;
+    data.Lx.tail(rest).noalias() += w * d.Lx.tail(rest);
+    data.Lxx.diagonal().tail(rest) += w * d.Lxx.diagonal().tail(rest);
+  }
+  if (s.u) {
+    data.Lu.noalias() += w * d.Lu;
+    if (s.u_diagonal) {
+      data.Luu.diagonal() += w * d.Luu.diagonal();
+    } else {
+      data.Luu.noalias() += w * d.Luu;
+    }
+  }
+  if (s.xu) data.Lxu.noalias() += w * d.Lxu;
 }
 
 std::unique_ptr<CostSumData> CostSum::createData(DataCollectorAbstract* shared) const {

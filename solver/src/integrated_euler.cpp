@@ -5,6 +5,18 @@
 #include "quadmpc/solver/integrated_terminal.hpp"
 
 namespace quadmpc::solver {
+namespace {
+
+// A's first nb rows ← B·(those rows), B the leading nb × nb block of J; scratch holds the product.
+template <int NB>
+void applyLeadingBlock(const Eigen::MatrixXd& J, int nb, Eigen::MatrixXd& A,
+                       Eigen::MatrixXd& scratch) {
+  auto rows = scratch.template topRows<NB>(nb);
+  rows.noalias() = J.template topLeftCorner<NB, NB>(nb, nb).lazyProduct(A.template topRows<NB>(nb));
+  A.template topRows<NB>(nb) = rows;
+}
+
+}  // namespace
 
 IntegratedActionDataEuler::IntegratedActionDataEuler(const IntegratedActionModelEuler& model)
     : ActionDataAbstract(model), differential(model.differential().createData()) {
@@ -75,20 +87,25 @@ void IntegratedActionModelEuler::calcDiff(ActionDataAbstract& data, ConstVectorR
 void IntegratedActionModelEuler::stepDerivatives(IntegratedActionDataEuler& d,
                                                  ConstVectorRef x) const {
   const int nv = state().nv();
+  const int nb = state().jacobianDenseBlock();
   const auto& dd = *d.differential;
   const double dt2 = dt_ * dt_;
-  // ∂δ/∂x: the velocity row block of x enters δ_q directly ([0 I]·dt).
-  d.ddx_dx.topRows(nv).noalias() = dd.Fx * dt2;
-  d.ddx_dx.topRightCorner(nv, nv).diagonal().array() += dt_;
-  d.ddx_dx.bottomRows(nv).noalias() = dd.Fx * dt_;
-  d.ddx_du.topRows(nv).noalias() = dd.Fu * dt2;
-  d.ddx_du.bottomRows(nv).noalias() = dd.Fu * dt_;
-  // Fx = Jx + Jδ·∂δ/∂x, Fu = Jδ·∂δ/∂u; the state applies Jδ exploiting its structure (Jdx is
-  // its scratch space).
-  state().Jintegrate(x, d.dx, d.Jx, d.Jdx, Jacobian::kFirst);
-  state().multiplyJintegrateDx(x, d.dx, d.ddx_dx, d.Fx, d.Jdx);
-  d.Fx += d.Jx;
-  state().multiplyJintegrateDx(x, d.dx, d.ddx_du, d.Fu, d.Jdx);
+  if (nb <= nv) {
+    structuredStepDerivatives(d, x, nb);
+  } else {
+    // ∂δ/∂x: the velocity row block of x enters δ_q directly ([0 I]·dt).
+    d.ddx_dx.topRows(nv).noalias() = dd.Fx * dt2;
+    d.ddx_dx.topRightCorner(nv, nv).diagonal().array() += dt_;
+    d.ddx_dx.bottomRows(nv).noalias() = dd.Fx * dt_;
+    d.ddx_du.topRows(nv).noalias() = dd.Fu * dt2;
+    d.ddx_du.bottomRows(nv).noalias() = dd.Fu * dt_;
+    // Fx = Jx + Jδ·∂δ/∂x, Fu = Jδ·∂δ/∂u; the state applies Jδ (Jdx is its scratch space).
+    state().Jintegrate(x, d.dx, d.Jx, d.Jdx, Jacobian::kFirst);
+    state().multiplyJintegrateDx(x, d.dx, d.ddx_dx, d.Fx, d.Jdx);
+    d.Fx += d.Jx;
+    state().multiplyJintegrateDx(x, d.dx, d.ddx_du, d.Fu, d.Jdx);
+    d.factors.valid = false;
+  }
   d.Lx.noalias() = dd.Lx * dt_;
   d.Lu.noalias() = dd.Lu * dt_;
   d.Lxx.noalias() = dd.Lxx * dt_;
@@ -96,11 +113,50 @@ void IntegratedActionModelEuler::stepDerivatives(IntegratedActionDataEuler& d,
   d.Lxu.noalias() = dd.Lxu * dt_;
 }
 
+// Jx and Jδ are identity outside their leading nb × nb blocks Bx, Bδ, so
+//   Fx = Jx + Jδ·[dt²·Ax + [0 dt·I]; dt·Ax],  Fu = Jδ·[dt²·Au; dt·Au]
+// only needs Bδ applied to the first nb rows; the same factors describe Fx, Fu to the solver.
+void IntegratedActionModelEuler::structuredStepDerivatives(IntegratedActionDataEuler& d,
+                                                           ConstVectorRef x, int nb) const {
+  const int nv = state().nv();
+  const auto& dd = *d.differential;
+  const double dt2 = dt_ * dt_;
+  state().Jintegrate(x, d.dx, d.Jx, d.Jdx, Jacobian::kBoth);
+  const auto Bx = d.Jx.topLeftCorner(nb, nb);
+
+  d.Fx.topRows(nv).noalias() = dd.Fx * dt2;
+  d.Fx.topRightCorner(nv, nv).diagonal().array() += dt_;
+  d.Fx.bottomRows(nv).noalias() = dd.Fx * dt_;
+  d.Fu.topRows(nv).noalias() = dd.Fu * dt2;
+  d.Fu.bottomRows(nv).noalias() = dd.Fu * dt_;
+  if (nb == 6) {  // a free flyer: fixed-size products that Eigen unrolls
+    applyLeadingBlock<6>(d.Jdx, nb, d.Fx, d.ddx_dx);
+    applyLeadingBlock<6>(d.Jdx, nb, d.Fu, d.ddx_du);
+  } else if (nb > 0) {
+    applyLeadingBlock<Eigen::Dynamic>(d.Jdx, nb, d.Fx, d.ddx_dx);
+    applyLeadingBlock<Eigen::Dynamic>(d.Jdx, nb, d.Fu, d.ddx_du);
+  }
+  d.Fx.topLeftCorner(nb, nb) += Bx;
+  d.Fx.diagonal().tail(state().ndx() - nb).array() += 1.0;
+
+  TransitionFactors& f = d.factors;
+  f.valid = true;
+  f.nb = nb;
+  f.c = dt_;
+  f.hq = dt2;
+  f.hv = dt_;
+  f.Jx = &d.Jx;
+  f.Jdx = &d.Jdx;
+  f.Ax = &dd.Fx;
+  f.Au = &dd.Fu;
+}
+
 void IntegratedActionModelEuler::calcDiff(ActionDataAbstract& data, ConstVectorRef x) const {
   auto& d = static_cast<IntegratedActionDataEuler&>(data);
   differential_->calcDiff(*d.differential, x);
   const auto& dd = *d.differential;
   setTerminalDerivatives(d, dd);
+  d.factors.valid = false;
 }
 
 std::shared_ptr<ActionDataAbstract> IntegratedActionModelEuler::createData() const {

@@ -24,6 +24,14 @@ std::unique_ptr<ResidualData> ResidualModelAbstract::createData(
   return std::make_unique<ResidualData>(*this, shared);
 }
 
+DerivativeSupport ResidualModelAbstract::derivativeSupport() const {
+  DerivativeSupport all;
+  all.x_block = state().ndx();
+  all.u = true;
+  all.xu = true;
+  return all;
+}
+
 void ResidualModelAbstract::gaussNewton(const ResidualData& R, const ActivationData& A,
                                         CostData& c) const {
   c.Lx.noalias() = R.Rx.transpose() * A.Ar;
@@ -63,17 +71,23 @@ void ResidualState::gaussNewton(const ResidualData& R, const ActivationData& A, 
     ResidualModelAbstract::gaussNewton(R, A, c);
     return;
   }
-  // Rx = blkdiag(B, I) with B the leading nb × nb block: only B needs products.
+  // Rx = blkdiag(B, I) with B the leading nb × nb block: only B needs products. Off the block
+  // and the diagonal, Lxx keeps the zeros it was created with (derivativeSupport).
   const auto B = R.Rx.topLeftCorner(nb, nb);
   c.Lx = A.Ar;
   c.Lx.head(nb).noalias() = B.transpose() * A.Ar.head(nb);
-  c.Lxx.setZero();
   c.Lxx.diagonal() = A.Arr;
   c.ArrRx.topLeftCorner(nb, nb).noalias() = A.Arr.head(nb).asDiagonal() * B;
   c.Lxx.topLeftCorner(nb, nb).noalias() = B.transpose() * c.ArrRx.topLeftCorner(nb, nb);
-  c.Lu.setZero();
-  c.Luu.setZero();
-  c.Lxu.setZero();
+}
+
+DerivativeSupport ResidualState::derivativeSupport() const {
+  const int nb = state().jacobianDenseBlock();
+  if (nb >= state().ndx()) return ResidualModelAbstract::derivativeSupport();
+  DerivativeSupport s;
+  s.x_block = nb;
+  s.x_diagonal = true;
+  return s;
 }
 
 ResidualControl::ResidualControl(std::shared_ptr<const StateAbstract> state,
@@ -95,13 +109,17 @@ void ResidualControl::calcDiff(ResidualData& data, ConstVectorRef, ConstVectorRe
   data.Ru.setIdentity();
 }
 
+// The x derivatives and Luu's off-diagonal keep their initial zeros (derivativeSupport).
 void ResidualControl::gaussNewton(const ResidualData&, const ActivationData& A, CostData& c) const {
-  c.Lx.setZero();
   c.Lu = A.Ar;
-  c.Lxx.setZero();
-  c.Luu.setZero();
   c.Luu.diagonal() = A.Arr;
-  c.Lxu.setZero();
+}
+
+DerivativeSupport ResidualControl::derivativeSupport() const {
+  DerivativeSupport s;
+  s.u = true;
+  s.u_diagonal = true;
+  return s;
 }
 
 }  // namespace quadmpc::solver

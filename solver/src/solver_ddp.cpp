@@ -15,10 +15,16 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+const ShootingProblem& checked(const std::shared_ptr<ShootingProblem>& problem) {
+  if (!problem) throw std::invalid_argument("SolverDDP: null problem");
+  return *problem;
+}
+
 }  // namespace
 
-SolverDDP::SolverDDP(std::shared_ptr<ShootingProblem> problem) : problem_(std::move(problem)) {
-  if (!problem_) throw std::invalid_argument("SolverDDP: null problem");
+SolverDDP::SolverDDP(std::shared_ptr<ShootingProblem> problem)
+    : problem_(std::move(problem)),
+      transition_products_(checked(problem_).ndx(), checked(problem_).nuMax()) {
   const int T = problem_->T();
   const int ndx = problem_->ndx();
   const int nu_max = problem_->nuMax();
@@ -48,6 +54,7 @@ SolverDDP::SolverDDP(std::shared_ptr<ShootingProblem> problem) : problem_(std::m
   Qstack_ = Eigen::MatrixXd::Zero(ndx + nu_max, ndx + nu_max);
   qstack_ = Eigen::VectorXd::Zero(ndx + nu_max);
   Quu_factor_ = Eigen::MatrixXd::Zero(nu_max, nu_max);
+  Kt_ = Eigen::MatrixXd::Zero(ndx, nu_max);
   dx_scaled_ = Eigen::VectorXd::Zero(ndx);
 }
 
@@ -235,9 +242,6 @@ void SolverDDP::computeStackedQ(int t, const Eigen::MatrixXd& Vxx_next,
   const int ndx = static_cast<int>(d.Fx.rows());
   const int nu = static_cast<int>(d.Fu.cols());
   const int m = ndx + nu;
-  auto Fxu = Fxu_.leftCols(m);
-  Fxu.leftCols(ndx) = d.Fx;
-  Fxu.rightCols(nu) = d.Fu;
   auto Q = Qstack_.topLeftCorner(m, m);
   Q.topLeftCorner(ndx, ndx).triangularView<Eigen::Lower>() = d.Lxx;
   Q.bottomLeftCorner(nu, ndx) = d.Lxu.transpose();
@@ -245,6 +249,13 @@ void SolverDDP::computeStackedQ(int t, const Eigen::MatrixXd& Vxx_next,
   auto q = qstack_.head(m);
   q.head(ndx) = d.Lx;
   q.tail(nu) = d.Lu;
+  if (use_transition_factors && d.factors.valid) {
+    transition_products_.accumulate(d.factors, Vxx_next, Vx_next, Q, q);
+    return;
+  }
+  auto Fxu = Fxu_.leftCols(m);
+  Fxu.leftCols(ndx) = d.Fx;
+  Fxu.rightCols(nu) = d.Fu;
   q.noalias() += Fxu.transpose() * Vx_next;
 
   // [Fx Fu]ᵀ·V'xx·[Fx Fu] is symmetric: one general product W = V'xx·[Fx Fu] and one product
@@ -263,8 +274,20 @@ bool SolverDDP::computeGains(int t) {
   factor = Quu_[i];
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(factor);
   if (llt.info() != Eigen::Success) return false;
-  K_[i] = Qxu_[i].transpose();
-  llt.solveInPlace(K_[i]);
+  // Kᵀ = Qxu·Quu⁻¹ = Qxu·L⁻ᵀ·L⁻¹, solved on the columns of Kᵀ (contiguous, ndx long) rather than
+  // through Eigen's triangular solver, whose set-up dominates at nu = 12.
+  auto Kt = Kt_.leftCols(nu);
+  Kt = Qxu_[i];
+  for (int c = 0; c < nu; ++c) {
+    Kt.col(c).noalias() -= Kt.leftCols(c) * factor.row(c).head(c).transpose();
+    Kt.col(c) /= factor(c, c);
+  }
+  for (int c = nu - 1; c >= 0; --c) {
+    const int after = nu - 1 - c;
+    Kt.col(c).noalias() -= Kt.rightCols(after) * factor.col(c).tail(after);
+    Kt.col(c) /= factor(c, c);
+  }
+  K_[i] = Kt.transpose();
   k_[i] = Qu_[i];
   llt.solveInPlace(k_[i]);
   return true;

@@ -23,3 +23,7 @@ quadmpc_add_gtest(solver_multibody_locomotion_test SOURCES multibody_locomotion_
   LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_multibody_walking_benchmark_test SOURCES
   multibody_walking_benchmark_test.cpp LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_multibody_transition_factors_test SOURCES
+  multibody_transition_factors_test.cpp LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_multibody_cost_support_test SOURCES multibody_cost_support_test.cpp
+  LIBS quadmpc::solver)

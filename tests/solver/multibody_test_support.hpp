@@ -8,6 +8,7 @@
 #include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 #include "quadmpc/solver/multibody/state_multibody.hpp"
+#include "quadmpc/solver/multibody/walking_benchmark.hpp"
 #include "quadmpc/solver/state_vector.hpp"
 #include "test_paths.hpp"
 
@@ -64,6 +65,13 @@ inline Eigen::MatrixXd manifoldJacobian(
 inline double relativeError(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& numeric) {
   const double scale = std::max(1.0, numeric.lpNorm<Eigen::Infinity>());
   return (analytic - numeric).lpNorm<Eigen::Infinity>() / scale;
+}
+
+// Crocoddyl's walking benchmark on q12 (108 knots).
+inline WalkingBenchmark q12Walk() {
+  WalkingBenchmarkOptions options;
+  options.feet = {kQ12Feet[0], kQ12Feet[1], kQ12Feet[2], kQ12Feet[3]};
+  return buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
 }
 
 }  // namespace quadmpc::solver::test

@@ -12,12 +12,6 @@
 namespace quadmpc::solver::test {
 namespace {
 
-WalkingBenchmark q12Walk() {
-  WalkingBenchmarkOptions options;
-  options.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
-  return buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
-}
-
 TEST(SolverMultibodyWalkingBenchmark, HasCrocoddylsKnotStructure) {
   const WalkingBenchmark walk = q12Walk();
   // 2 + (25 + 1) + (25 + 1) + 2 + (25 + 1) + (25 + 1) = 108 knots, the last one terminal.

@@ -100,6 +100,7 @@ int run(const Options& o) {
   }
   problem->setThreads(o.threads);
   solver::SolverFDDP fddp(problem);
+  fddp.use_transition_factors = !o.dense_transitions;
   for (int w = 0; w < 3; ++w) fddp.solve(xs, us, o.iters);  // warm-up (thread pool, caches)
 
   std::vector<double> iter, calc, calcdiff, backward, forward;
@@ -123,6 +124,7 @@ int run(const Options& o) {
               problem->nx(), problem->ndx(), problem->nuMax());
   std::printf("  \"threads\": %d,\n  \"iters\": %d,\n  \"repeats\": %d,\n", o.threads, o.iters,
               o.repeats);
+  std::printf("  \"transitions\": \"%s\",\n", o.dense_transitions ? "dense" : "factored");
   print("iter_ms", iter, false);
   print("calc_ms", calc, false);
   print("calcdiff_ms", calcdiff, false);

@@ -39,6 +39,7 @@ const char* usage() {
   return "usage: quadmpc-bench [crocoddyl-walk] --urdf FILE [--feet LF,RF,LH,RH]\n"
          "                     [--gait walk|trot] [--knots-per-step N] [--dt S] [--threads N]\n"
          "                     [--iters N] [--repeats N] [--vx M/S] [--posture HIP,THIGH,CALF]\n"
+         "                     [--dense-transitions]\n"
          "Prints per-iteration, calc, calcDiff, backward and forward times (median, p90) as "
          "JSON.\n";
 }
@@ -83,6 +84,8 @@ Options parseOptions(int argc, char** argv) {
       o.repeats = toPositiveInt(arg, value());
     } else if (arg == "--vx") {
       o.vx = toDouble(arg, value());
+    } else if (arg == "--dense-transitions") {
+      o.dense_transitions = true;
     } else {
       throw std::invalid_argument("unknown argument: " + arg);
     }

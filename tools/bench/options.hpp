@@ -14,9 +14,10 @@ struct Options {
   int knots_per_step = 25;
   double dt = 0.01;
   int threads = 1;
-  int iters = 1;     // FDDP iterations per timed solve
-  int repeats = 50;  // timed solves
-  double vx = 0.2;   // gait mode: commanded forward speed
+  int iters = 1;                   // FDDP iterations per timed solve
+  int repeats = 50;                // timed solves
+  double vx = 0.2;                 // gait mode: commanded forward speed
+  bool dense_transitions = false;  // backward pass without the factored Euler Jacobians (A/B)
   bool help = false;
 };
 

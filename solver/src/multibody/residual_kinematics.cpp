@@ -48,16 +48,18 @@ std::unique_ptr<ResidualData> ResidualModelMultibody::createData(
 
 void ResidualModelMultibody::configurationGaussNewton(const ResidualData& R,
                                                       const ActivationData& A, CostData& c) const {
+  // Outside the q block the derivatives keep their initial zeros (configurationSupport).
   const int nv = model_->nv;
   const auto Rq = R.Rx.leftCols(nv);
-  c.Lx.setZero();
   c.Lx.head(nv).noalias() = Rq.transpose() * A.Ar;
   c.ArrRx.leftCols(nv).noalias() = A.Arr.asDiagonal() * Rq;
-  c.Lxx.setZero();
   c.Lxx.topLeftCorner(nv, nv).noalias() = Rq.transpose().lazyProduct(c.ArrRx.leftCols(nv));
-  c.Lu.setZero();
-  c.Luu.setZero();
-  c.Lxu.setZero();
+}
+
+DerivativeSupport ResidualModelMultibody::configurationSupport() const {
+  DerivativeSupport s;
+  s.x_block = model_->nv;
+  return s;
 }
 
 ResidualFrameTranslation::ResidualFrameTranslation(std::shared_ptr<const StateMultibody> state,

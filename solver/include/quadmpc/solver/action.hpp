@@ -10,20 +10,40 @@ namespace quadmpc::solver {
 
 class ActionModelAbstract;
 
+// Factored form of the transition Jacobians of a second-order step x⁺ = x ⊕ δ(x, u) with
+//   δ = [c·v + hq·a; hv·a],  a = a(x, u) of size nv  (symplectic Euler: c = dt, hq = dt², hv = dt):
+//   [Fx Fu] = [Jx 0] + Jδ·([N 0] + H·[Ax Au]),  N = [0 c·I; 0 0],  H = [hq·I; hv·I],
+// where Jx, Jδ are the state's integrate Jacobians, identity outside their leading nb × nb block
+// (StateAbstract::jacobianDenseBlock) and Ax = ∂a/∂x (nv × ndx), Au = ∂a/∂u (nv × nu). The
+// backward pass uses it to replace ndx-wide products with V'xx by nv-wide ones. Integrators fill
+// it in calcDiff next to the dense Fx, Fu (which stay the reference); valid = false means
+// "use the dense Jacobians".
+struct TransitionFactors {
+  bool valid = false;
+  int nb = 0;
+  double c = 0.0, hq = 0.0, hv = 0.0;
+  // Leading nb × nb blocks are read; the pointed-to matrices belong to the same knot's data.
+  const Eigen::MatrixXd* Jx = nullptr;   // ndx × ndx
+  const Eigen::MatrixXd* Jdx = nullptr;  // ndx × ndx
+  const Eigen::MatrixXd* Ax = nullptr;   // nv × ndx
+  const Eigen::MatrixXd* Au = nullptr;   // nv × nu
+};
+
 struct ActionDataAbstract {
   explicit ActionDataAbstract(const ActionModelAbstract& model);
   virtual ~ActionDataAbstract() = default;
 
   double cost = 0.0;
-  Eigen::VectorXd xnext;  // nx: f(x, u)
-  Eigen::MatrixXd Fx;     // ndx × ndx: ∂f/∂x on the manifold
-  Eigen::MatrixXd Fu;     // ndx × nu
-  Eigen::VectorXd Lx;     // ndx
-  Eigen::VectorXd Lu;     // nu
-  Eigen::MatrixXd Lxx;    // ndx × ndx
-  Eigen::MatrixXd Luu;    // nu × nu
-  Eigen::MatrixXd Lxu;    // ndx × nu
-  Eigen::VectorXd r;      // nr: stacked residual, when the model exposes one
+  Eigen::VectorXd xnext;      // nx: f(x, u)
+  Eigen::MatrixXd Fx;         // ndx × ndx: ∂f/∂x on the manifold
+  Eigen::MatrixXd Fu;         // ndx × nu
+  Eigen::VectorXd Lx;         // ndx
+  Eigen::VectorXd Lu;         // nu
+  Eigen::MatrixXd Lxx;        // ndx × ndx
+  Eigen::MatrixXd Luu;        // nu × nu
+  Eigen::MatrixXd Lxu;        // ndx × nu
+  Eigen::VectorXd r;          // nr: stacked residual, when the model exposes one
+  TransitionFactors factors;  // optional factored Fx, Fu (see above)
 };
 
 class ActionModelAbstract {

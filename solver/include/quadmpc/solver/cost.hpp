@@ -17,8 +17,9 @@ struct CostData {
   Eigen::MatrixXd Lxx, Luu, Lxu;
   std::unique_ptr<ResidualData> residual;
   std::unique_ptr<ActivationData> activation;
-  Eigen::MatrixXd ArrRx;  // nr × ndx: diag(Arr)·Rx
-  Eigen::MatrixXd ArrRu;  // nr × nu
+  Eigen::MatrixXd ArrRx;      // nr × ndx: diag(Arr)·Rx
+  Eigen::MatrixXd ArrRu;      // nr × nu
+  DerivativeSupport support;  // the residual's: where Lx … Lxu can be nonzero
 };
 
 class CostModelResidual {

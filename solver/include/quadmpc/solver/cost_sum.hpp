@@ -53,6 +53,9 @@ class CostSum {
   int nu() const { return nu_; }
 
  private:
+  // data += w·(term derivatives), over the term's DerivativeSupport only.
+  void addWeighted(double w, const CostData& d, CostSumData& data) const;
+
   std::shared_ptr<const StateAbstract> state_;
   int nu_;
   std::vector<Term> terms_;

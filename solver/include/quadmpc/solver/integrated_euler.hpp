@@ -18,7 +18,7 @@ struct IntegratedActionDataEuler : ActionDataAbstract {
   std::shared_ptr<DifferentialActionDataAbstract> differential;
   Eigen::VectorXd dx;      // ndx: the step δ
   Eigen::MatrixXd Jx;      // ndx × ndx
-  Eigen::MatrixXd Jdx;     // ndx × ndx
+  Eigen::MatrixXd Jdx;     // ndx × ndx (scratch of multiplyJintegrateDx on the dense path)
   Eigen::MatrixXd ddx_dx;  // ndx × ndx
   Eigen::MatrixXd ddx_du;  // ndx × nu
 };
@@ -45,6 +45,9 @@ class IntegratedActionModelEuler final : public ActionModelAbstract {
   // Next state and cost from the differential data; then Fx, Fu, L* (needs step first).
   void step(IntegratedActionDataEuler& d, ConstVectorRef x) const;
   void stepDerivatives(IntegratedActionDataEuler& d, ConstVectorRef x) const;
+  // For states whose integrate Jacobians are identity outside an nb × nb block (nb ≤ nv): Fx, Fu
+  // with block products only, and the factors the backward pass exploits.
+  void structuredStepDerivatives(IntegratedActionDataEuler& d, ConstVectorRef x, int nb) const;
 
   std::shared_ptr<const DifferentialActionModelAbstract> differential_;
   double dt_;

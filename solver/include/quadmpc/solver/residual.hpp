@@ -13,6 +13,17 @@ class ResidualModelAbstract;
 struct CostData;
 struct ActivationData;
 
+// Where a residual's Gauss-Newton cost derivatives can be nonzero, so that CostSum adds only
+// those parts. gaussNewton writes inside the support only: the rest of the term's CostData stays
+// zero from its construction. The default is "anywhere".
+struct DerivativeSupport {
+  int x_block = 0;          // Lx, Lxx: their leading x_block entries / x_block × x_block block
+  bool x_diagonal = false;  // and Lx, Lxx's diagonal beyond x_block
+  bool u = false;           // Lu, Luu
+  bool u_diagonal = false;  // Luu is diagonal (with u)
+  bool xu = false;          // Lxu
+};
+
 struct ResidualData {
   ResidualData(const ResidualModelAbstract& model, DataCollectorAbstract* shared);
   virtual ~ResidualData() = default;
@@ -34,6 +45,8 @@ class ResidualModelAbstract {
   // zero override it to skip them.
   virtual void gaussNewton(const ResidualData& data, const ActivationData& activation,
                            CostData& cost) const;
+  // The nonzero pattern gaussNewton produces (structural: fixed for the model's lifetime).
+  virtual DerivativeSupport derivativeSupport() const;
 
   const StateAbstract& state() const { return *state_; }
   int nr() const { return nr_; }
@@ -54,6 +67,7 @@ class ResidualState final : public ResidualModelAbstract {
   // Rx is [dense nb × nb, I] for states that say so (jacobianDenseBlock), Ru = 0.
   void gaussNewton(const ResidualData& data, const ActivationData& activation,
                    CostData& cost) const override;
+  DerivativeSupport derivativeSupport() const override;
   // In place, no allocation.
   void setReference(ConstVectorRef xref);
   const Eigen::VectorXd& reference() const { return xref_; }
@@ -71,6 +85,7 @@ class ResidualControl final : public ResidualModelAbstract {
   // Rx = 0, Ru = I.
   void gaussNewton(const ResidualData& data, const ActivationData& activation,
                    CostData& cost) const override;
+  DerivativeSupport derivativeSupport() const override;
   void setReference(ConstVectorRef uref);
   const Eigen::VectorXd& reference() const { return uref_; }
 

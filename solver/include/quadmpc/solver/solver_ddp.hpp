@@ -14,6 +14,7 @@
 #include <Eigen/Cholesky>
 
 #include "quadmpc/solver/shooting_problem.hpp"
+#include "quadmpc/solver/transition_products.hpp"
 
 namespace quadmpc::solver {
 
@@ -91,6 +92,9 @@ class SolverDDP {
   double th_stepinc = 0.01;  // a step this short increases it
   // Evaluate the initial guess with the models' fused calcAndDiff (its time counts as calc_diff).
   bool fused_first_evaluation = false;
+  // Use the knots' factored transition Jacobians (TransitionFactors) in the backward pass when
+  // they provide them; false forces the dense [Fx Fu] products (same result to rounding).
+  bool use_transition_factors = true;
 
  protected:
   // One direction + line search; sets steplength_ and returns true when a step was accepted.
@@ -122,11 +126,13 @@ class SolverDDP {
   std::vector<Eigen::VectorXd> Qu_, k_, Quuk_;
   std::vector<Eigen::MatrixXd> Quu_, Qxu_, K_;
   Eigen::MatrixXd Quu_factor_;
+  Eigen::MatrixXd Kt_;  // Kᵀ while it is solved for (ndx × nu_max)
   // Backward-pass work space: [Fx Fu], V'xx·[Fx Fu], the stacked Hessian [Qxx Qxu; Qux Quu]
   // (lower triangle) and the stacked gradient [Qx; Qu].
   Eigen::MatrixXd Fxu_, W_, Qstack_;
   Eigen::VectorXd qstack_;
-  Eigen::VectorXd dx_scaled_;  // scratch for (α − 1)·f̄
+  TransitionProducts transition_products_;  // the same products from factored Jacobians
+  Eigen::VectorXd dx_scaled_;               // scratch for (α − 1)·f̄
 
   double cost_ = 0.0;
   double cost_try_ = 0.0;

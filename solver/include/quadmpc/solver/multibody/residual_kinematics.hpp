@@ -23,6 +23,8 @@ class ResidualModelMultibody : public ResidualModelAbstract {
   // frame positions and the CoM: only the q block is multiplied.
   void configurationGaussNewton(const ResidualData& data, const ActivationData& activation,
                                 CostData& cost) const;
+  // What configurationGaussNewton writes: Lx, Lxx in their q entries / q block.
+  DerivativeSupport configurationSupport() const;
 
  private:
   std::shared_ptr<const dynamics::Model> model_;
@@ -39,6 +41,7 @@ class ResidualFrameTranslation final : public ResidualModelMultibody {
                    CostData& cost) const override {
     configurationGaussNewton(data, activation, cost);
   }
+  DerivativeSupport derivativeSupport() const override { return configurationSupport(); }
   void setReference(const Eigen::Vector3d& reference) { reference_ = reference; }
   const Eigen::Vector3d& reference() const { return reference_; }
   int frame() const { return frame_; }
@@ -74,6 +77,7 @@ class ResidualCoMPosition final : public ResidualModelMultibody {
                    CostData& cost) const override {
     configurationGaussNewton(data, activation, cost);
   }
+  DerivativeSupport derivativeSupport() const override { return configurationSupport(); }
   void setReference(const Eigen::Vector3d& reference) { reference_ = reference; }
   const Eigen::Vector3d& reference() const { return reference_; }
 

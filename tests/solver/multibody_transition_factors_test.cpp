@@ -1,0 +1,124 @@
+// The factored transition Jacobians of the Euler knots (TransitionFactors) on the walking
+// problem: they reproduce the dense Fx, Fu, and the backward pass that uses them gives the same
+// value function and gains as the dense one.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "multibody_test_support.hpp"
+#include "quadmpc/solver/multibody/walking_benchmark.hpp"
+#include "quadmpc/solver/solver_fddp.hpp"
+#include "quadmpc/solver/transition_products.hpp"
+
+namespace quadmpc::solver::test {
+namespace {
+
+
+// [Fx Fu] = [Jx 0] + Jδ·([N 0] + H·[Ax Au]) formed densely, independently of the knots' code.
+Eigen::MatrixXd denseFromFactors(const TransitionFactors& f) {
+  const int nv = static_cast<int>(f.Ax->rows());
+  const int ndx = 2 * nv;
+  const int nu = static_cast<int>(f.Au->cols());
+  const int nb = f.nb;
+  Eigen::MatrixXd Jx = Eigen::MatrixXd::Identity(ndx, ndx);
+  Eigen::MatrixXd Jdx = Eigen::MatrixXd::Identity(ndx, ndx);
+  Jx.topLeftCorner(nb, nb) = f.Jx->topLeftCorner(nb, nb);
+  Jdx.topLeftCorner(nb, nb) = f.Jdx->topLeftCorner(nb, nb);
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(ndx, ndx + nu);
+  N.block(0, nv, nv, nv).diagonal().setConstant(f.c);
+  Eigen::MatrixXd H(ndx, nv);
+  H << f.hq * Eigen::MatrixXd::Identity(nv, nv), f.hv * Eigen::MatrixXd::Identity(nv, nv);
+  Eigen::MatrixXd M(nv, ndx + nu);
+  M << *f.Ax, *f.Au;
+  Eigen::MatrixXd F = Jdx * (N + H * M);
+  F.leftCols(ndx) += Jx;
+  return F;
+}
+
+double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).lpNorm<Eigen::Infinity>() / std::max(1.0, b.lpNorm<Eigen::Infinity>());
+}
+
+TEST(SolverTransitionFactors, ReproduceTheDenseEulerJacobians) {
+  const WalkingBenchmark walk = q12Walk();
+  auto& problem = *walk.problem;
+  problem.calc(walk.xs, walk.us);
+  problem.calcDiff(walk.xs, walk.us);
+  int factored = 0;
+  for (int k = 0; k < problem.T(); ++k) {
+    const ActionDataAbstract& d = problem.runningData(k);
+    if (!d.factors.valid) continue;
+    ++factored;
+    EXPECT_EQ(d.factors.nb, 6);
+    Eigen::MatrixXd F(d.Fx.rows(), d.Fx.cols() + d.Fu.cols());
+    F << d.Fx, d.Fu;
+    EXPECT_LT(relative(denseFromFactors(d.factors), F), 1e-13) << "knot " << k;
+  }
+  EXPECT_EQ(factored, problem.T() - 3);  // every contact knot; the impulse knots are dense
+}
+
+// One knot: Q += [Fx Fu]ᵀ·V'·[Fx Fu], q += [Fx Fu]ᵀ·v' from the factors equal the dense products,
+// for a random symmetric V' of the value function's scale.
+TEST(SolverTransitionFactors, KnotProductsEqualTheDenseProducts) {
+  const WalkingBenchmark walk = q12Walk();
+  auto& problem = *walk.problem;
+  problem.calc(walk.xs, walk.us);
+  problem.calcDiff(walk.xs, walk.us);
+  const int ndx = problem.ndx();
+  TransitionProducts products(ndx, problem.nuMax());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  for (int k = 0; k < problem.T(); ++k) {
+    const ActionDataAbstract& d = problem.runningData(k);
+    if (!d.factors.valid) continue;
+    const int m = ndx + static_cast<int>(d.Fu.cols());
+    Eigen::MatrixXd A = Eigen::MatrixXd::NullaryExpr(ndx, ndx, [&] { return uni(rng); });
+    const Eigen::MatrixXd V = 1e4 * (A * A.transpose());
+    const Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(ndx, [&] { return 1e3 * uni(rng); });
+    Eigen::MatrixXd F(ndx, m);
+    F << d.Fx, d.Fu;
+    const Eigen::MatrixXd Q0 = Eigen::MatrixXd::NullaryExpr(m, m, [&] { return uni(rng); });
+    const Eigen::VectorXd q0 = Eigen::VectorXd::NullaryExpr(m, [&] { return uni(rng); });
+    const Eigen::MatrixXd Q_dense = Q0 + F.transpose() * V * F;
+    const Eigen::VectorXd q_dense = q0 + F.transpose() * v;
+    Eigen::MatrixXd Q = Q0;
+    Eigen::VectorXd q = q0;
+    products.accumulate(d.factors, V, v, Q, q);
+    const Eigen::MatrixXd lower = Q.triangularView<Eigen::Lower>();
+    const Eigen::MatrixXd lower_dense = Q_dense.triangularView<Eigen::Lower>();
+    EXPECT_LT(relative(lower, lower_dense), 1e-12) << "knot " << k;
+    EXPECT_LT(relative(q, q_dense), 1e-12) << "knot " << k;
+    // The upper triangle is left as it was.
+    const Eigen::MatrixXd upper = Q.triangularView<Eigen::StrictlyUpper>();
+    const Eigen::MatrixXd upper0 = Q0.triangularView<Eigen::StrictlyUpper>();
+    EXPECT_EQ(upper, upper0) << "knot " << k;
+  }
+}
+
+// The whole backward pass: the rounding differences of the knots' products accumulate over 107
+// knots and are amplified by Quu⁻¹ (weights up to 1e7 around the touchdowns), hence the looser
+// bounds than the per-knot 1e-12.
+TEST(SolverTransitionFactors, BackwardPassEqualsTheDensePath) {
+  const WalkingBenchmark walk = q12Walk();
+  SolverFDDP dense(walk.problem);
+  dense.use_transition_factors = false;
+  SolverFDDP factored(walk.problem);
+  // Away from the guess too: the second iteration starts from an infeasible trajectory.
+  for (int iters : {1, 2}) {
+    dense.solve(walk.xs, walk.us, iters);
+    factored.solve(walk.xs, walk.us, iters);
+    ASSERT_EQ(dense.iterations(), factored.iterations());
+    for (std::size_t k = 0; k < dense.Vxx().size(); ++k) {
+      EXPECT_LT(relative(factored.Vxx()[k], dense.Vxx()[k]), 1e-10) << "knot " << k;
+      EXPECT_LT(relative(factored.Vx()[k], dense.Vx()[k]), 1e-10) << "knot " << k;
+    }
+    for (std::size_t k = 0; k < dense.K().size(); ++k) {
+      EXPECT_LT(relative(factored.K()[k], dense.K()[k]), 1e-9) << "knot " << k;
+      EXPECT_LT(relative(factored.k()[k], dense.k()[k]), 1e-9) << "knot " << k;
+    }
+    EXPECT_LT(std::abs(factored.cost() - dense.cost()), 1e-10 * std::abs(dense.cost()));
+  }
+}
+
+}  // namespace
+}  // namespace quadmpc::solver::test
