@@ -128,6 +128,7 @@ robot:
   imu_link: imu_link
   feet: [FL_foot, FR_foot, RL_foot, RR_foot]
   armature: 0.01  # kg m^2 reflected rotor inertia per joint (robots/q12/README.md)
+  foot_radius: 0.02  # m, the foot spheres' radius: a standing foot frame is this high
   # Feet on the ground under the thigh joints: 2 * 0.213 * cos(0.9) + 0.02 = 0.2848 m.
   standing_pose:
     base_position: [0.0, 0.0, 0.2848]
@@ -232,7 +233,7 @@ gaits:
   step_period: 0.5            # s, one full cycle
   duty_factor: 0.6
   step_height: 0.08           # m
-  body_height: 0.28           # m
+  body_height: 0.285          # m, base above the ground (the standing pose's 0.2848)
 
 # Scheduling. priority: SCHED_FIFO 1..99 (0: normal); cpu: pin to this CPU (-1: any). Where the
 # process may not use them (no CAP_SYS_NICE / RLIMIT_RTPRIO) it says so in the log and goes on.
@@ -256,6 +257,7 @@ solver:
   dt: 0.01                    # s between knots
   iterations: 1               # FDDP iterations per solve
   threads: 1                  # OpenMP threads for the shooting problem
+  rate_hz: 100                # solves per second on absolute deadlines (1..1000)
   friction_coefficient: 0.7
   weights:
     base_position: 100.0
@@ -265,7 +267,7 @@ solver:
     joint_position: 1.0
     joint_velocity: 0.1
     torque: 0.001
-    contact_force: 0.0001
+    contact_force: 0.01         # toward an equal share of the weight: keeps tangential forces (and foot creep) small
     swing_foot: 1000.0
     friction_cone: 10.0
     terminal_scale: 10.0       # terminal weights = running weights x this

@@ -1,4 +1,4 @@
-# quadmpcd — the daemon (issue: daemon). Until that issue lands it only reports what exists.
+# quadmpcd — the daemon (issue: daemon).
 #
 # quadmpc_daemon_core: the daemon's real-time building blocks (policy handoff and evaluation,
 # telemetry ring, safety machine, gait scheduler, state estimator, the I/O-free control tick).
@@ -26,10 +26,13 @@ find_library(QUADMPC_SYSTEMD_LIBRARY systemd REQUIRED)
 add_library(quadmpc_daemon_app STATIC
   src/daemon_config.cpp
   src/control_loop.cpp
-  src/io_thread.cpp)
+  src/io_thread.cpp
+  src/mpc_planner.cpp
+  src/solver_thread.cpp
+  src/telemetry_recorder.cpp)
 target_include_directories(quadmpc_daemon_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadmpc_daemon_app
-  PUBLIC quadmpc_daemon_core quadmpc::can quadmpc::dds
+  PUBLIC quadmpc_daemon_core quadmpc::solver quadmpc::can quadmpc::dds
   PRIVATE yaml-cpp fmt::fmt spdlog::spdlog ${QUADMPC_SYSTEMD_LIBRARY} Threads::Threads)
 quadmpc_target_defaults(quadmpc_daemon_app)
 

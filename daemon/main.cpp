@@ -1,5 +1,5 @@
-// quadmpcd: the control daemon. Parses the command line and the config, then runs the control
-// and I/O threads until SIGINT/SIGTERM (see daemon/README.md, "quadmpcd").
+// quadmpcd: the control daemon. Parses the command line and the config, then runs the control,
+// solver and I/O threads until SIGINT/SIGTERM (see daemon/README.md, "quadmpcd").
 #include <signal.h>
 #include <spdlog/async.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -17,6 +17,7 @@
 
 #include "quadmpc/daemon/daemon_config.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/mpc_planner.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 
 namespace {
@@ -24,7 +25,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: quadmpcd --config FILE [--log-level L] [--check] [--bus NAME=SPEC]... [--set "
     "KEY=VALUE]...\n"
-    "                [--help]\n"
+    "                [--record DIR] [--help]\n"
     "\n"
     "  --config FILE     robot config (config/q12.yaml); every section is validated at start\n"
     "  --check           validate the config (URDF, motors, buses, limits) and exit:\n"
@@ -34,11 +35,12 @@ constexpr const char* kUsage =
     "                    --bus FL=udp://127.0.0.1:47001 (repeatable; as quadmpc-sim takes it)\n"
     "  --set KEY=VALUE   replace one value of the config, e.g. --set safety.motor_timeout_s=0.2\n"
     "                    (a simulator on a loaded machine answers late; repeatable)\n"
+    "  --record DIR      write DIR/control.csv (every tick) and DIR/solves.csv (every solve)\n"
     "\n"
     "Commands arrive over DDS (rt/quadmpc/gait_cmd, rt/cmd_vel, rt/quadmpc/estop; see\n"
     "quadmpc-ctl), status goes out on rt/quadmpc/status, rt/joint_states, rt/odom.\n"
-    "The MPC solver is NOT wired in yet: `stand` stands the robot up under joint PD and holds\n"
-    "it there; locomotion is not available. SIGINT/SIGTERM damp, disable the motors, exit 0.\n"
+    "`stand` stands the robot up under joint PD, then the MPC holds it; `locomote` walks it.\n"
+    "SIGINT/SIGTERM damp, disable the motors, exit 0.\n"
     "Exit status: 0 clean stop or valid config, 1 error, 2 bad command line.\n";
 
 volatile sig_atomic_t g_signal = 0;
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
   std::string config_path, log_level = "info";
   bool check = false;
   std::vector<std::string> bus_overrides, settings;
+  std::string record_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto value = [&]() -> std::string {
@@ -74,6 +77,8 @@ int main(int argc, char** argv) {
       bus_overrides.push_back(value());
     } else if (a == "--set") {
       settings.push_back(value());
+    } else if (a == "--record") {
+      record_dir = value();
     } else {
       std::fprintf(stderr, "quadmpcd: unknown option '%s'\n%s", a.c_str(), kUsage);
       return 2;
@@ -97,8 +102,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (check) {
-    std::printf("%s: valid (%zu buses, %zu motors; MPC solver not wired yet)\n",
-                config_path.c_str(), config.motors.buses.size(), config.motors.motors.size());
+    // The MPC problem is built too: it checks the solver section against the robot.
+    try {
+      const auto model = std::make_shared<const quadmpc::dynamics::Model>(
+          quadmpc::daemon::buildRobotModel(config));
+      quadmpc::daemon::MpcPlanner planner(model, config);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "quadmpcd: %s: solver: %s\n", config_path.c_str(), e.what());
+      return 1;
+    }
+    std::printf("%s: valid (%zu buses, %zu motors, MPC %d knots x %g s)\n", config_path.c_str(),
+                config.motors.buses.size(), config.motors.motors.size(), config.solver.knots,
+                config.solver.dt);
     return 0;
   }
 
@@ -118,7 +133,9 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
 
   try {
-    const auto model = quadmpc::dynamics::buildModelFromUrdf(config.robot.urdf_path);
+    const auto model_ptr =
+        std::make_shared<const quadmpc::dynamics::Model>(quadmpc::daemon::buildRobotModel(config));
+    const quadmpc::dynamics::Model& model = *model_ptr;
     auto shared = std::make_unique<quadmpc::daemon::SharedState>();
     quadmpc::daemon::ControlLoop loop(config, model, *shared);
     spdlog::info(
@@ -129,9 +146,6 @@ int main(int argc, char** argv) {
           return s;
         }(),
         config.control.rate_hz);
-    spdlog::warn(
-        "MPC solver not wired yet: STAND_UP holds the standing pose under joint PD, no "
-        "locomotion");
     if (config.threads.lock_memory) {
       if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
         spdlog::warn("mlockall failed ({}): memory is not locked, page faults may delay ticks",
@@ -147,7 +161,7 @@ int main(int argc, char** argv) {
           !failed.empty())
         spdlog::warn("I/O thread scheduling not applied: {}", failed);
       try {
-        quadmpc::daemon::runIoThread(config, model, *shared, loop.transitions());
+        quadmpc::daemon::runIoThread(config, model, *shared, loop.transitions(), record_dir);
       } catch (const std::exception& e) {
         spdlog::error("I/O thread: {}", e.what());
         io_failed.store(true);
@@ -157,6 +171,12 @@ int main(int argc, char** argv) {
     });
     while (!shared->io_ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
 
+    std::thread solver([&] {
+      if (const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.solver);
+          !failed.empty())
+        spdlog::warn("solver thread scheduling not applied: {}", failed);
+      quadmpc::daemon::runSolverThread(config, model_ptr, *shared);
+    });
     std::thread control([&] {
       const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.control);
       if (!failed.empty()) {
@@ -179,6 +199,7 @@ int main(int argc, char** argv) {
     }
     shared->stop.store(true);
     control.join();
+    solver.join();
     spdlog::info("motors disabled");
     io.join();
     spdlog::info("stopped");

@@ -7,7 +7,8 @@ include(GoogleTest)
 # quadmpc_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s])
 # One GoogleTest executable; each TEST becomes its own CTest test, discovered when ctest runs.
 function(quadmpc_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  # SERIAL: the tests run alone (closed loops of several processes that must keep real time).
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -26,9 +27,13 @@ function(quadmpc_add_gtest name)
   # gtest_discover_tests flattens list values inside PROPERTIES, so a test could carry only one
   # label that way; a script that runs after discovery sets the whole list on each test.
   set(label_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  set(serial "")
+  if(ARG_SERIAL)
+    set(serial " RUN_SERIAL TRUE")
+  endif()
   file(WRITE "${label_script}"
     "foreach(test_name IN LISTS ${name}_TESTS)\n"
-    "  set_tests_properties(\"\${test_name}\" PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+    "  set_tests_properties(\"\${test_name}\" PROPERTIES LABELS \"${ARG_LABELS}\"${serial})\n"
     "endforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_script}")
   if("threading" IN_LIST ARG_LABELS)

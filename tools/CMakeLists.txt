@@ -1,6 +1,6 @@
 # Command-line tools, one folder each: model (quadmpc-model), bench (quadmpc-bench),
-# canlog (quadmpc-canlog), ctl (quadmpc-ctl), sim (quadmpc-sim).
-foreach(tool model bench canlog ctl sim)
+# canlog (quadmpc-canlog), ctl (quadmpc-ctl), sim (quadmpc-sim), lockstep (quadmpc-lockstep).
+foreach(tool model bench canlog ctl sim lockstep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

@@ -32,7 +32,8 @@ robot:
   urdf: ../robots/q12/robot.urdf  # relative to this file; loaded with quadmpc::dynamics
   imu_link: imu_link              # the IMU's frame; must be a URDF frame
   feet: [FL_foot, FR_foot, RL_foot, RR_foot]  # URDF frames, in the order FL FR RL RR
-  armature: 0.01                  # kg m^2, used by the simulator
+  armature: 0.01                  # kg m^2 rotor inertia per joint: the simulator's and the MPC model's
+  foot_radius: 0.02               # m, height of a standing foot's frame above the ground
   standing_pose:                  # the stand-up target; every actuated joint needs an angle
     base_position: [0.0, 0.0, 0.2848]   # m; z is the standing height
     base_orientation_xyzw: [0.0, 0.0, 0.0, 1.0]
@@ -108,7 +109,7 @@ gaits:                        # defaults when a command leaves them open; within
   step_period: 0.5            # s
   duty_factor: 0.6
   step_height: 0.08           # m
-  body_height: 0.28           # m
+  body_height: 0.285          # m, base above the ground
 
 threads:                      # priority: SCHED_FIFO 1..99, 0 = normal; cpu: -1 = any
   control: {priority: 80, cpu: 1}  # the 1 kHz loop; the log says when it cannot get these
@@ -122,11 +123,12 @@ telemetry:
   odometry_rate_hz: 100       # 1..1000, rt/odom
   dds_domain: -1              # -1: ROS_DOMAIN_ID (default 0); else 0..232
 
-solver:                       # the multibody FDDP MPC; NOT wired into quadmpcd yet
+solver:                       # the whole-body FDDP MPC of the solver thread
   knots: 50                   # 2..100 knots over the horizon
   dt: 0.01                    # 0.001..0.1 s between knots (50 x 0.01 = 0.5 s horizon)
   iterations: 1               # 1..100 FDDP iterations per solve
   threads: 1                  # 1..64 OpenMP threads
+  rate_hz: 100                # solves per second on absolute deadlines (1..1000)
   friction_coefficient: 0.7   # 0.01..5, the friction cone's mu
   weights:                    # all >= 0
     base_position: 100.0

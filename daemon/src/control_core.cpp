@@ -28,7 +28,18 @@ ControlCore::ControlCore(const dynamics::Model& model, const ControlCoreConfig& 
 const JointCommands& ControlCore::tick(const ControlInputs& in) {
   ++ticks_;
   const Policy* policy = policies_.read();
-  estimator_.update(in.imu, in.q, in.dq, plannedContacts(policy, in.now_ns));
+  // While the MPC drives, the torques of the previous tick confirm the scheduled contacts (a
+  // late touchdown must not count as stance); under joint PD the schedule is all four feet.
+  const ContactMask planned = plannedContacts(policy, in.now_ns);
+  if (commands_.mode == ActuatorMode::Mpc) {
+    for (int j = 0; j < kNumJoints; ++j) {
+      applied_tau_[j] = commands_.kp[j] * (commands_.q_des[j] - in.q[j]) +
+                        commands_.kd[j] * (commands_.dq_des[j] - in.dq[j]) + commands_.tau_ff[j];
+    }
+    estimator_.update(in.imu, in.q, in.dq, planned, applied_tau_);
+  } else {
+    estimator_.update(in.imu, in.q, in.dq, planned);
+  }
   estimator_.configuration(q_hat_);
   estimator_.velocity(v_hat_);
   const PolicyCommand& eval = evaluator_.evaluate(policy, in.now_ns, q_hat_, v_hat_);
@@ -77,7 +88,7 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
   r.policy_seq = policy ? policy->seq : 0;
   r.evaluator_flags = eval.flags;
   r.safety_state = static_cast<std::uint8_t>(out.state);
-  r.contacts = eval.contacts;
+  r.contacts = estimator_.contacts();
   for (int j = 0; j < kNumJoints; ++j) {
     r.q[j] = static_cast<float>(in.q[j]);
     r.dq[j] = static_cast<float>(in.dq[j]);
@@ -89,6 +100,17 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
   }
   for (int i = 0; i < 4; ++i) r.base_orientation[i] = static_cast<float>(q_hat_[3 + i]);
   telemetry_.push(r);
+
+  if (estimates_ != nullptr) {
+    EstimateSnapshot& e = estimates_->writeSlot();
+    e.t_ns = in.now_ns;
+    e.tick = ticks_;
+    e.q = q_hat_;
+    e.v = v_hat_;
+    e.contacts = estimator_.contacts();
+    e.safety_state = static_cast<std::uint8_t>(out.state);
+    estimates_->publish();
+  }
   return c;
 }
 

@@ -11,22 +11,10 @@
 #include <string>
 
 #include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/monotonic_clock.hpp"
 
 namespace quadmpc::daemon {
 namespace {
-
-std::int64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-timespec toTimespec(std::int64_t ns) {
-  timespec ts{};
-  ts.tv_sec = ns / 1'000'000'000;
-  ts.tv_nsec = ns % 1'000'000'000;
-  return ts;
-}
 
 bool isErrorStatus(can::MotorStatus s) {
   return s != can::MotorStatus::kEnabled && s != can::MotorStatus::kDisabled;
@@ -57,6 +45,7 @@ ControlLoop::ControlLoop(const DaemonConfig& config, const dynamics::Model& mode
     : config_(config),
       shared_(shared),
       core_(model, makeControlCoreConfig(config, model), shared.policy.handoff, shared.telemetry) {
+  core_.publishEstimatesTo(shared.estimates);
   period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / config.control.rate_hz));
   for (std::size_t b = 0; b < config.motors.buses.size(); ++b)
     buses_.push_back(std::make_unique<can::MotorBus>(config.motors, b));
@@ -78,12 +67,16 @@ SafetyRequest ControlLoop::requestFrom(const dds::CommandSnapshot& c) {
   // onto what the current state allows.
   if (c.sequence == last_command_seq_) return SafetyRequest::None;
   last_command_seq_ = c.sequence;
+  const bool estop_cleared = last_estop_latched_ && !c.estop_latched;
+  last_estop_latched_ = c.estop_latched;
   const SafetyState s = core_.safety().state();
-  // From DAMPING every new command but `damp` asks for the reset to OFF (granted once the fault
-  // is gone and the e-stop is clear), so clearing the e-stop returns to OFF and the next `stand`
-  // stands up again.
-  if (s == SafetyState::Damping)
-    return c.gait.mode == dds::Mode::kDamping ? SafetyRequest::None : SafetyRequest::Reset;
+  // DAMPING is left only on purpose: a `passive` command or the e-stop being cleared asks for
+  // the reset to OFF (granted once the fault is gone and the e-stop is clear). A stream of walk
+  // or stand commands, as a joystick sends, must not quietly stand a faulted robot up again.
+  if (s == SafetyState::Damping) {
+    return c.gait.mode == dds::Mode::kPassive || estop_cleared ? SafetyRequest::Reset
+                                                               : SafetyRequest::None;
+  }
   switch (c.gait.mode) {
     case dds::Mode::kStand:
       return s == SafetyState::Off ? SafetyRequest::StandUp : SafetyRequest::Stand;
@@ -129,7 +122,14 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
     in.q[j] = fb.joint.position;
     in.dq[j] = fb.joint.velocity;
     auto& h = in.motors[j];
-    h.last_reply_ns = fb.timestamp_ns;
+    // A reply counts from the tick that received it: the health check then runs on the loop's
+    // own clock (the same one in lockstep simulation and log replay, where frame stamps are
+    // not the loop's time).
+    if (fb.timestamp_ns != reply_stamp_[j]) {
+      reply_stamp_[j] = fb.timestamp_ns;
+      reply_tick_ns_[j] = now_ns;
+    }
+    h.last_reply_ns = reply_tick_ns_[j];
     h.error_code = isErrorStatus(fb.joint.status) ? static_cast<std::uint8_t>(fb.joint.status) : 0;
     h.temperature_c = std::max(fb.joint.mos_temperature_c, fb.joint.rotor_temperature_c);
     auto& ms = stats_.motors[j];
@@ -173,14 +173,14 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
 }
 
 void ControlLoop::run() {
-  const std::int64_t start = nowNs();
+  const std::int64_t start = monotonicNowNs();
   std::int64_t deadline = start + period_ns_;
   std::int64_t stop_at = 0;  // when shutdown damping ends
   for (;;) {
     const timespec ts = toTimespec(deadline);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
     }
-    const std::int64_t woke = nowNs();
+    const std::int64_t woke = monotonicNowNs();
     const std::int64_t lateness = woke - deadline;
     const bool stopping = shared_.stop.load(std::memory_order_relaxed);
     if (stopping && stop_at == 0) {
@@ -191,7 +191,7 @@ void ControlLoop::run() {
     }
     if (stopping && woke >= stop_at) break;
     tick(woke, lateness, stopping);
-    const std::int64_t done = nowNs();
+    const std::int64_t done = monotonicNowNs();
     const std::int64_t compute = done - woke;
     stats_.t_ns = woke;
     stats_.state = core_.safety().state();
@@ -217,7 +217,7 @@ void ControlLoop::run() {
   // Disable every motor, repeated because a frame may be lost; wait a little between sends.
   for (int i = 0; i < 3; ++i) {
     sendSpecial(can::SpecialCommand::kDisable);
-    const timespec pause = toTimespec(nowNs() + 2'000'000);
+    const timespec pause = toTimespec(monotonicNowNs() + 2'000'000);
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &pause, nullptr);
     for (auto& bus : buses_) bus->poll_feedback();
   }

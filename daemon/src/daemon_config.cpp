@@ -152,8 +152,8 @@ void parseRobot(const YAML::Node& root, const std::string& file, const std::stri
       for (int f = 0; f < kNumFeet; ++f) c.robot.feet[f] = feet[f].as<std::string>();
     }
   }
-  double armature = 0.0;
-  s.number("armature", armature, 0.0);
+  s.number("armature", c.robot.armature, 0.0, 10.0);
+  s.number("foot_radius", c.robot.foot_radius, 0.0, 0.2);
   if (const auto pose = s.child("standing_pose")) {
     Section p(pose, "robot.standing_pose", file, errors);
     if (const auto pos = p.child("base_position")) {
@@ -311,6 +311,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("dt", v.dt, 1e-3, 0.1);
     s.integer("iterations", v.iterations, 1, 100);
     s.integer("threads", v.threads, 1, 64);
+    s.number("rate_hz", v.rate_hz, 1.0, 1000.0);
     s.number("friction_coefficient", v.friction_coefficient, 0.01, 5.0);
     Section w(s.child("weights"), "solver.weights", file, errors);
     auto& ww = v.weights;
@@ -600,7 +601,14 @@ ControlCoreConfig makeControlCoreConfig(const DaemonConfig& c, const dynamics::M
   cc.estimator.dt = 1.0 / c.control.rate_hz;
   cc.estimator.imu_frame = c.robot.imu_link;
   cc.estimator.foot_frames = c.robot.feet;
+  cc.estimator.ground_height = c.robot.foot_radius;  // a standing foot's frame is this high
   return cc;
+}
+
+dynamics::Model buildRobotModel(const DaemonConfig& config) {
+  dynamics::Model model = dynamics::buildModelFromUrdf(config.robot.urdf_path);
+  model.armature.tail(model.nj()).setConstant(config.robot.armature);
+  return model;
 }
 
 }  // namespace quadmpc::daemon

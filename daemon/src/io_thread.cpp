@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/telemetry_recorder.hpp"
 #include "quadmpc/dds/command_filter.hpp"
 #include "quadmpc/dds/command_input.hpp"
 #include "quadmpc/dds/imu_input.hpp"
@@ -60,10 +61,35 @@ std::uint8_t statusMode(SafetyState s, std::uint32_t faults) {
   return 0;
 }
 
+// Solver figures for rt/quadmpc/status: the rate over the last status period and the newest
+// solve.
+class SolveStats {
+ public:
+  void add(const SolveRecord& r) {
+    last_ = r;
+    ++count_;
+  }
+  void fill(dds::StatusReport& report, std::int64_t now) {
+    const double window = (now - window_start_) * 1e-9;
+    if (window_start_ > 0 && window > 0.0) report.solver_rate = count_ / window;
+    window_start_ = now;
+    count_ = 0;
+    report.last_solve_time = last_.solve_ns * 1e-9;
+    report.solver_iterations = static_cast<std::uint32_t>(last_.iterations);
+    report.solver_cost = last_.cost;
+    report.solver_gap_norm = last_.gap_norm;
+  }
+
+ private:
+  SolveRecord last_;
+  std::uint64_t count_ = 0;
+  std::int64_t window_start_ = 0;
+};
+
 }  // namespace
 
 void runIoThread(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared,
-                 TransitionLog& transitions) {
+                 TransitionLog& transitions, const std::string& record_dir) {
   const dds_domainid_t domain = config.telemetry.dds_domain >= 0
                                     ? static_cast<dds_domainid_t>(config.telemetry.dds_domain)
                                     : dds::ros_domain_id_from_environment();
@@ -80,6 +106,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   dds::JointStateWriter joints(participant, model.joint_names);
   dds::OdometryWriter odom(participant, "odom", "base_link");
   shared.commands.publish(filter.snapshot());
+  shared.solver_commands.publish(filter.snapshot());
   shared.io_ready.store(true);
   spdlog::info("DDS domain {}: reading rt/cmd_vel, rt/quadmpc/gait_cmd, rt/quadmpc/estop, {}",
                domain, config.imu.topic);
@@ -103,6 +130,13 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   ControlSnapshot control;
   std::uint64_t dropped_logged = 0;
   std::array<double, kNumJoints> q{}, dq{}, tau{};
+  SolveStats solves;
+  std::uint64_t solves_dropped_logged = 0;
+  std::unique_ptr<TelemetryRecorder> recorder;
+  if (!record_dir.empty()) {
+    recorder = std::make_unique<TelemetryRecorder>(record_dir);
+    spdlog::info("recording telemetry to {}/control.csv and solves.csv", record_dir);
+  }
 
   while (!shared.stopped.load()) {
     const std::int64_t now = dds::monotonic_now_ns();
@@ -114,6 +148,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
                    dds::to_string(c.gait.mode), dds::to_string(c.gait.gait), c.velocity.vx,
                    c.velocity.vy, c.velocity.yaw_rate, c.estop_latched ? "latched" : "clear");
       shared.commands.publish(c);
+      shared.solver_commands.publish(c);
     }
     if (const auto sample = imu.poll()) {
       ImuMail& m = shared.imu.writeSlot();
@@ -145,6 +180,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
     shared.telemetry.drain([&](const TelemetryRecord& r) {
       latest = r;
       have_record = true;
+      if (recorder) recorder->tick(r);
     });
     if (shared.telemetry.dropped() > dropped_logged) {
       spdlog::warn("telemetry ring: {} records dropped",
@@ -152,6 +188,16 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       dropped_logged = shared.telemetry.dropped();
     }
     if (const ControlSnapshot* c = shared.control_status.read()) control = *c;
+    shared.solves.drain([&](const SolveRecord& r) {
+      solves.add(r);
+      if (recorder) recorder->solve(r);
+      if (!r.finite) spdlog::error("solver: non-finite solution (solve {}), not published", r.seq);
+    });
+    if (shared.solves.dropped() > solves_dropped_logged) {
+      spdlog::warn("solve ring: {} records dropped",
+                   shared.solves.dropped() - solves_dropped_logged);
+      solves_dropped_logged = shared.solves.dropped();
+    }
 
     if (have_record && now >= next_joint) {
       for (int j = 0; j < kNumJoints; ++j) {
@@ -200,6 +246,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       report.loop_lateness_max = control.lateness_max_ns * 1e-9;
       report.loop_compute_max = control.compute_max_ns * 1e-9;
       report.loop_overruns = control.overruns;
+      solves.fill(report, now);
       for (std::size_t b = 0; b < report.buses.size(); ++b) {
         const BusSnapshot& bs = control.buses[b];
         auto& r = report.buses[b];
@@ -227,6 +274,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
     }
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
+  if (recorder) recorder->flush();
   // A last status with the final state (motors disabled) for whoever listens.
   if (const ControlSnapshot* c = shared.control_status.read()) control = *c;
   report.stamp_ns = dds::monotonic_now_ns();

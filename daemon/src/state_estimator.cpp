@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "quadmpc/dynamics/kinematics.hpp"
 
@@ -36,6 +37,31 @@ StateEstimator::StateEstimator(const dynamics::Model& model, const StateEstimato
                    config.foot_height_noise, config.swing_scale}) {
     if (!(s > 0.0))
       throw std::invalid_argument("StateEstimator: dt, gravity and every noise must be positive");
+  }
+  // Each foot's leg: the three joint columns its Jacobian depends on (at a bent posture, where
+  // every leg joint moves the foot).
+  {
+    q_fk_.setZero();
+    q_fk_[6] = 1.0;
+    for (int j = 0; j < kNumJoints; ++j) q_fk_[7 + j] = (j % 3 == 2) ? -1.2 : 0.5;
+    dynamics::computeJointJacobians(model_, data_, q_fk_);
+    for (int f = 0; f < kNumFeet; ++f) {
+      dynamics::updateFramePlacement(model_, data_, foot_frame_ids_[f]);
+      dynamics::getFrameTranslationJacobian(model_, data_, foot_frame_ids_[f],
+                                            dynamics::ReferenceFrame::LocalWorldAligned, J_foot_);
+      int found = 0;
+      for (int c = 6; c < kNv; ++c) {
+        if (J_foot_.col(c).norm() > 1e-9) {
+          if (found == 3)
+            throw std::invalid_argument("StateEstimator: foot '" + config.foot_frames[f] +
+                                        "' does not hang off a 3-joint leg");
+          leg_columns_[f][found++] = c;
+        }
+      }
+      if (found != 3)
+        throw std::invalid_argument("StateEstimator: foot '" + config.foot_frames[f] +
+                                    "' does not hang off a 3-joint leg");
+    }
   }
   q_fk_.setZero();
   q_fk_[6] = 1.0;  // kinematics with the base at the origin: world coordinates = base frame
@@ -99,6 +125,16 @@ void StateEstimator::velocity(Eigen::Ref<Eigen::VectorXd> v) const {
 
 void StateEstimator::update(const ImuSample& imu, const JointVector& q, const JointVector& dq,
                             ContactMask contacts) {
+  step(imu, q, dq, contacts, nullptr);
+}
+
+void StateEstimator::update(const ImuSample& imu, const JointVector& q, const JointVector& dq,
+                            ContactMask contacts, const JointVector& tau) {
+  step(imu, q, dq, contacts, &tau);
+}
+
+void StateEstimator::step(const ImuSample& imu, const JointVector& q, const JointVector& dq,
+                          ContactMask contacts, const JointVector* tau) {
   const double dt = config_.dt;
   q_joints_ = q;
   dq_joints_ = dq;
@@ -122,7 +158,26 @@ void StateEstimator::update(const ImuSample& imu, const JointVector& q, const Jo
     const Eigen::Vector3d r_dot = J_foot_.rightCols<kNumJoints>() * dq;
     rel_world[f] = R_ * r;
     vel_world[f] = R_ * (omega_.cross(r) + r_dot);
+    foot_force_z_[f] = 0.0;
+    if (tau != nullptr) {
+      // Statics of the leg: τ_leg + J_legᵀ·F = 0 for the ground force F on the foot.
+      Eigen::Matrix3d J_leg;
+      Eigen::Vector3d tau_leg;
+      for (int i = 0; i < 3; ++i) {
+        J_leg.col(i) = J_foot_.col(leg_columns_[f][i]);
+        tau_leg[i] = (*tau)[leg_columns_[f][i] - 6];
+      }
+      const Eigen::PartialPivLU<Eigen::Matrix3d> lu(J_leg.transpose());
+      if (std::abs(lu.determinant()) > 1e-9) {
+        const Eigen::Vector3d force_base = -lu.solve(tau_leg);
+        foot_force_z_[f] = (R_ * force_base).z();
+      }
+      if (config_.contact_force_threshold > 0.0 &&
+          foot_force_z_[f] < config_.contact_force_threshold)
+        contacts = static_cast<ContactMask>(contacts & ~(1U << f));
+    }
   }
+  contacts_used_ = contacts;
   if (!feet_initialized_) {
     for (int f = 0; f < kNumFeet; ++f)
       for (int a = 0; a < 3; ++a) x_[a][2 + f] = x_[a][0] + rel_world[f][a];

@@ -30,7 +30,7 @@ add_dependencies(daemon_cli_test quadmpcd)
 
 if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   quadmpc_add_gtest(daemon_sim_test SOURCES daemon_sim_test.cpp
-    LIBS quadmpc::dds LABELS sim TIMEOUT 240)
+    LIBS quadmpc::dds Eigen3::Eigen LABELS sim TIMEOUT 240 SERIAL)
   target_compile_definitions(daemon_sim_test PRIVATE
     QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>"
     QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>"

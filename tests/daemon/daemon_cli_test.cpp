@@ -100,14 +100,15 @@ TEST(QuadmpcdCli, SaysWhenSchedulingIsNotAppliedAndStopsCleanlyOnSigterm) {
   EXPECT_NE(out.find("control thread runs without real-time scheduling: CPU affinity 1000:"),
             std::string::npos)
       << out;
-  EXPECT_NE(out.find("MPC solver not wired yet"), std::string::npos) << out;
+  EXPECT_NE(out.find("solver thread: 50 knots x 0.01 s"), std::string::npos) << out;
   EXPECT_NE(out.find("motors disabled"), std::string::npos) << out;
 }
 
-TEST(QuadmpcdCli, HelpSaysTheMpcIsNotWiredAndBadOptionsExitTwo) {
+TEST(QuadmpcdCli, HelpNamesEveryOptionAndBadOptionsExitTwo) {
   const auto help = quadmpcd({"--help"});
   EXPECT_EQ(help.status, 0);
-  EXPECT_NE(help.output.find("MPC solver is NOT wired in yet"), std::string::npos) << help.output;
+  for (const char* option : {"--config", "--check", "--log-level", "--bus", "--set", "--record"})
+    EXPECT_NE(help.output.find(option), std::string::npos) << option << "\n" << help.output;
   EXPECT_EQ(quadmpcd({"--frobnicate"}).status, 2);
   EXPECT_EQ(quadmpcd({"--check"}).status, 2);  // no --config
   EXPECT_EQ(quadmpcd({"--config"}).status, 2);

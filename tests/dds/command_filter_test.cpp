@@ -113,6 +113,27 @@ TEST_F(CommandFilterTest, GaitCommandSetsModeGaitAndVelocity) {
   EXPECT_EQ(s.velocity_stamp_ns, 42);
 }
 
+TEST_F(CommandFilterTest, ZeroGaitParametersMeanTheRobotsDefaults) {
+  GaitParameters defaults;
+  defaults.step_period = 0.45;
+  defaults.duty_factor = 0.55;
+  defaults.step_height = 0.07;
+  defaults.body_height = 0.285;
+  CommandFilter filter({}, defaults, [this](std::string_view line) { log_.emplace_back(line); });
+  GaitRequest g = trot();
+  g.step_period = g.duty_factor = g.body_height = 0.0;
+  ASSERT_TRUE(filter.on_gait(g, 7));
+  const CommandSnapshot& s = filter.snapshot();
+  EXPECT_EQ(s.gait.step_period, 0.45);
+  EXPECT_EQ(s.gait.duty_factor, 0.55);
+  EXPECT_EQ(s.gait.step_height, 0.1);  // sent explicitly
+  EXPECT_EQ(s.gait.body_height, 0.285);
+  g.step_height = 0.0;
+  ASSERT_TRUE(filter.on_gait(g, 8));
+  EXPECT_EQ(filter.snapshot().gait.step_height, 0.07);
+  EXPECT_TRUE(log_.empty());
+}
+
 TEST_F(CommandFilterTest, EachBadGaitFieldIsRejectedAndNamed) {
   struct Case {
     const char* field;

@@ -64,10 +64,11 @@ dds::GaitParameters gait_from(const Cli& cli, dds::Mode mode, dds::Gait gait) {
   dds::GaitParameters p;
   p.mode = mode;
   p.gait = gait;
-  p.step_period = cli.number("period", p.step_period);
-  p.duty_factor = cli.number("duty", p.duty_factor);
-  p.step_height = cli.number("step-height", p.step_height);
-  p.body_height = cli.number("body-height", p.body_height);
+  // Unset parameters go out as 0: the daemon's configured default.
+  p.step_period = cli.number("period", 0.0);
+  p.duty_factor = cli.number("duty", 0.0);
+  p.step_height = cli.number("step-height", 0.0);
+  p.body_height = cli.number("body-height", 0.0);
   return p;
 }
 

@@ -75,6 +75,25 @@ LocomotionProblem::LocomotionProblem(std::shared_ptr<const dynamics::Model> mode
     terms_.push_back(terms);
     running.push_back(integrated);
   }
+  // Holding torques of the nominal posture for every stance combination: the control
+  // regularization pulls toward them rather than toward zero, so that the torque cost does not
+  // trade base height for smaller torques (a robot regularized toward zero torque sags).
+  {
+    auto& probe = *knots_.front();
+    const dynamics::ContactSet saved = probe.contacts();
+    for (int mask = 0; mask < 16; ++mask) {
+      probe.contacts().count = 0;
+      for (int f = 0; f < 4; ++f) {
+        if (inStance(static_cast<StanceMask>(mask), f)) {
+          dynamics::forwardKinematics(*model_, pin_, x_nominal.head(state_->nq()));
+          probe.contacts().add(foot_frames_[f],
+                               dynamics::updateFramePlacement(*model_, pin_, foot_frames_[f]).p);
+        }
+      }
+      holding_[mask] = probe.quasiStatic(x_nominal);
+    }
+    probe.contacts() = saved;
+  }
   auto terminal_costs = makeCosts(terminal_terms_, true);
   dynamics::ContactSet none;
   terminal_ =
@@ -91,13 +110,19 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
   // Base xy is left to the velocity task; height, roll and pitch, the posture and the velocities
   // are regularized.
   Eigen::VectorXd w(state_->ndx());
-  w << 0.0, 0.0, 10.0, 10.0, 10.0, 1.0, Eigen::VectorXd::Constant(nj, 1.0),
-      Eigen::VectorXd::Constant(6, 1.0), Eigen::VectorXd::Constant(nj, 0.1);
+  if (settings_.state_weights.size() == 0) {
+    w << 0.0, 0.0, 10.0, 10.0, 10.0, 1.0, Eigen::VectorXd::Constant(nj, 1.0),
+        Eigen::VectorXd::Constant(6, 1.0), Eigen::VectorXd::Constant(nj, 0.1);
+  } else if (settings_.state_weights.size() == state_->ndx()) {
+    w = settings_.state_weights;
+  } else {
+    throw std::invalid_argument("LocomotionProblem: state_weights must have ndx entries");
+  }
   t.state = costs->addTerm(
       "state",
       std::make_shared<CostModelResidual>(std::make_shared<ResidualState>(state_, x_nominal_, nu),
                                           std::make_shared<ActivationWeightedQuad>(w)),
-      terminal ? 10.0 * settings_.w_state : settings_.w_state);
+      terminal ? settings_.terminal_scale * settings_.w_state : settings_.w_state);
   Eigen::Matrix<double, 6, 1> zero6 = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd wv(6);
   wv << 1.0, 1.0, 0.1, 0.1, 0.1, 1.0;
@@ -105,7 +130,7 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
       "base_velocity",
       std::make_shared<CostModelResidual>(std::make_shared<ResidualBaseVelocity>(state_, zero6, nu),
                                           std::make_shared<ActivationWeightedQuad>(wv)),
-      settings_.w_base_velocity);
+      settings_.w_base_velocity, settings_.w_base_velocity > 0.0);
   t.joint_limits =
       costs->addTerm("joint_limits",
                      std::make_shared<CostModelResidual>(
@@ -168,7 +193,8 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
       ++grounded;
     }
   }
-  ground = grounded > 0 ? ground / grounded : 0.0;
+  // `ground` is the height of a standing foot's frame; the terrain lies foot_radius below.
+  ground = grounded > 0 ? ground / grounded : settings_.foot_radius;
 
   // The commanded base path: heading-frame velocity integrated from x0 (knot k at time k·dt).
   const double dt = settings_.dt;
@@ -231,13 +257,14 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
     xref_ = x_nominal_;
     xref_[0] = xy.x();
     xref_[1] = xy.y();
-    xref_[2] = ground + cmd.body_height;
+    xref_[2] = ground - settings_.foot_radius + cmd.body_height;
     xref_.segment<4>(3) << 0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw);
     xref_.segment<6>(nq) << cmd.vx, cmd.vy, 0.0, 0.0, 0.0, cmd.yaw_rate;
     residualOf<ResidualState>(costs, t.state).setReference(xref_);
     residualOf<ResidualBaseVelocity>(costs, t.base_velocity).setReference(xref_.segment<6>(nq));
     if (terminal) break;
 
+    residualOf<ResidualControl>(costs, t.control).setReference(holding_[stance[k] & 15U]);
     dynamics::ContactSet& contacts = model.contacts();
     contacts.count = 0;
     int n_stance = 0;

@@ -73,6 +73,7 @@ CommandFilter::CommandFilter(const CommandLimits& limits, const GaitParameters& 
   }
   if (!sink_) sink_ = [](std::string_view line) { spdlog::warn("{}", line); };
   snapshot_.gait = initial;
+  initial_ = initial;
   snapshot_.velocity_timeout_s = limits_.velocity_timeout_s;
   snapshot_.velocity_decay_s = limits_.velocity_decay_s;
 }
@@ -119,7 +120,14 @@ bool CommandFilter::on_velocity(const TwistRequest& request, std::int64_t now_ns
   return true;
 }
 
-bool CommandFilter::on_gait(const GaitRequest& request, std::int64_t now_ns) {
+bool CommandFilter::on_gait(const GaitRequest& raw, std::int64_t now_ns) {
+  // A parameter sent as 0 asks for the robot's default (the filter's initial parameters), so a
+  // sender need not know the robot's numbers.
+  GaitRequest request = raw;
+  if (request.step_period == 0.0) request.step_period = initial_.step_period;
+  if (request.duty_factor == 0.0) request.duty_factor = initial_.duty_factor;
+  if (request.step_height == 0.0) request.step_height = initial_.step_height;
+  if (request.body_height == 0.0) request.body_height = initial_.body_height;
   if (auto bad = check_gait(request)) {
     reject("gait_cmd", std::move(*bad));
     return false;

@@ -10,12 +10,14 @@
 //      and the solver's health;
 //   5. turn the safety machine's actuator mode into per-joint commands (torque from the policy,
 //      joint PD while standing up or sitting down, pure damping, or off);
-//   6. push a telemetry record (dropped and counted if the ring is full).
+//   6. push a telemetry record (dropped and counted if the ring is full), and hand the
+//      estimate to the solver thread's mailbox.
 // No allocation, no lock, no system call.
 #include <array>
 #include <cstdint>
 #include <memory>
 
+#include "quadmpc/daemon/estimate_mailbox.hpp"
 #include "quadmpc/daemon/policy_evaluator.hpp"
 #include "quadmpc/daemon/policy_handoff.hpp"
 #include "quadmpc/daemon/safety_machine.hpp"
@@ -56,6 +58,8 @@ class ControlCore {
               PolicyHandoff& policies, TelemetryRing& telemetry);
 
   const JointCommands& tick(const ControlInputs& in);
+  // Publish every tick's estimate (and the safety state) to the solver thread from now on.
+  void publishEstimatesTo(EstimateMailbox& mailbox) { estimates_ = &mailbox; }
 
   const StateEstimator& estimator() const { return estimator_; }
   StateEstimator& estimator() { return estimator_; }
@@ -66,6 +70,7 @@ class ControlCore {
  private:
   PolicyHandoff& policies_;
   TelemetryRing& telemetry_;
+  EstimateMailbox* estimates_ = nullptr;
   StateEstimator estimator_;
   PolicyEvaluator evaluator_;
   SafetyMachine safety_;
@@ -73,6 +78,7 @@ class ControlCore {
   const PolicyCommand* last_evaluation_ = nullptr;
   std::uint64_t ticks_ = 0;
   Eigen::VectorXd q_hat_, v_hat_;
+  StateEstimator::JointVector applied_tau_ = StateEstimator::JointVector::Zero();
 };
 
 }  // namespace quadmpc::daemon

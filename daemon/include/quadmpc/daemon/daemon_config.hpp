@@ -40,6 +40,8 @@ struct RobotConfig {
   std::array<std::string, kNumFeet> feet{"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
   std::map<std::string, double> standing_joints;  // rad
   double standing_height = 0.0;                   // m, base height of the standing pose
+  double armature = 0.0;     // kg m², reflected rotor inertia per joint (added to the model)
+  double foot_radius = 0.0;  // m, height of a foot frame above the ground it stands on
 };
 
 struct ControlConfig {
@@ -114,12 +116,16 @@ struct SolverWeights {
   double terminal_scale = 10.0;
 };
 
-// Placeholders for the solver thread (not wired yet): the values it will read.
+// The solver thread's MPC (mpc_planner.hpp).
 struct SolverConfig {
   int knots = 50;
   double dt = 0.01;
   int iterations = 1;
   int threads = 1;
+  // Solves per second, on absolute deadlines. A solver that ran flat out at SCHED_FIFO would
+  // starve everything else on its core and be throttled by the kernel's RT bandwidth limit
+  // (sched_rt_runtime_us: stalls of ~50 ms once a second).
+  double rate_hz = 100.0;
   double friction_coefficient = 0.7;
   SolverWeights weights;
 };
@@ -157,6 +163,9 @@ struct RobotBinding {
 // appends "FILE: KEY: REASON" lines to errors. Returns the binding (valid only when no error).
 RobotBinding bindToModel(const DaemonConfig& config, const dynamics::Model& model,
                          std::vector<std::string>& errors);
+
+// The robot's model as the daemon uses it: the URDF plus the config's joint armature.
+dynamics::Model buildRobotModel(const DaemonConfig& config);
 
 // The control core's configuration, in the model's joint order.
 ControlCoreConfig makeControlCoreConfig(const DaemonConfig& config, const dynamics::Model& model);

@@ -12,18 +12,18 @@
 #include "quadmpc/can/motor_bus.hpp"
 #include "quadmpc/daemon/control_core.hpp"
 #include "quadmpc/daemon/daemon_config.hpp"
+#include "quadmpc/daemon/estimate_mailbox.hpp"
+#include "quadmpc/daemon/solver_thread.hpp"
 #include "quadmpc/daemon/triple_buffer.hpp"
 #include "quadmpc/dds/commands.hpp"
 
 namespace quadmpc::daemon {
 
-// The seam where the MPC solver thread will plug in: it writes policies into this handoff.
-// Nothing writes to it yet, so the control core never sees a policy and the safety machine
-// keeps the robot under joint PD (STAND_UP holding the standing pose) or DAMPING.
+// The solver thread's output: the policy handoff (solver → control) and a failure flag the
+// safety machine turns into DAMPING (a NaN or an unbuildable problem).
 struct PolicySource {
   PolicyHandoff handoff;
   std::atomic<bool> solver_failure{false};
-  static constexpr bool kMpcWired = false;
 };
 
 struct ImuMail {
@@ -62,7 +62,11 @@ struct ControlSnapshot {
 struct SharedState {
   PolicySource policy;
   TripleBuffer<ImuMail> imu;
-  TripleBuffer<dds::CommandSnapshot> commands;
+  TripleBuffer<dds::CommandSnapshot> commands;         // I/O → control
+  TripleBuffer<dds::CommandSnapshot> solver_commands;  // I/O → solver
+  EstimateMailbox estimates;                           // control → solver
+  SolveRing solves;                                    // solver → I/O
+  std::atomic<bool> planner_ready{false};              // the solver thread built its problem
   TelemetryRing telemetry;
   TripleBuffer<ControlSnapshot> control_status;
   std::atomic<std::uint64_t> heartbeat{0};  // bumps every control tick
@@ -87,6 +91,7 @@ class ControlLoop {
 
   TransitionLog& transitions() { return core_.safety().transitions(); }
   SafetyState state() { return core_.safety().state(); }
+  const ControlCore& core() const { return core_; }
   const JointCommands& lastCommands() const { return *last_; }
   std::size_t busCount() const { return buses_.size(); }
   can::MotorBus& bus(std::size_t i) { return *buses_[i]; }
@@ -106,11 +111,14 @@ class ControlLoop {
   ControlCore core_;
   std::vector<std::unique_ptr<can::MotorBus>> buses_;
   std::array<JointSlot, kNumJoints> slots_{};
+  std::array<std::int64_t, kNumJoints> reply_stamp_{};    // the newest feedback's frame stamp
+  std::array<std::int64_t, kNumJoints> reply_tick_ns_{};  // the tick that received it
   std::vector<std::vector<can::MitCommand>> bus_commands_;
   ControlInputs inputs_;
   const JointCommands* last_ = nullptr;
   bool motors_enabled_ = false;
   std::uint64_t last_command_seq_ = 0;
+  bool last_estop_latched_ = false;
   ControlSnapshot stats_;
   std::int64_t period_ns_ = 1'000'000;
 };
@@ -118,8 +126,9 @@ class ControlLoop {
 // The I/O thread's body: DDS participant, command and IMU inputs, status and telemetry writers,
 // the telemetry ring and transition log drained to spdlog, sd_notify WATCHDOG=1 while the
 // control loop's heartbeat advances. Returns when shared.stopped.
+// With a non-empty record_dir it also writes the telemetry CSVs (TelemetryRecorder).
 void runIoThread(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared,
-                 TransitionLog& transitions);
+                 TransitionLog& transitions, const std::string& record_dir = {});
 
 // Applies SCHED_FIFO priority, CPU affinity to the calling thread; returns what failed ("" when
 // everything applied).

@@ -53,6 +53,11 @@ struct StateEstimatorConfig {
   double foot_velocity_noise = 0.05;   // m/s
   double foot_height_noise = 0.005;    // m
   double swing_scale = 1000.0;
+  // Contact confirmation: when the caller passes the joint torques, a foot the schedule puts
+  // in stance counts as in contact only once its estimated vertical ground force exceeds this
+  // (N). A foot that lands late then does not drag the base estimate up while it is still in
+  // the air. 0 disables the check.
+  double contact_force_threshold = 15.0;
 };
 
 class StateEstimator {
@@ -80,6 +85,16 @@ class StateEstimator {
   // order) and the contact mask. Allocation-free.
   void update(const ImuSample& imu, const JointVector& q, const JointVector& dq,
               ContactMask contacts);
+  // The same, with the torques the joints apply (τ): each foot's ground force is estimated
+  // from its leg's statics, F = −J_legᵀ⁻¹·τ_leg (the legs' own inertia and weight neglected),
+  // and confirms the scheduled contacts as described at contact_force_threshold.
+  void update(const ImuSample& imu, const JointVector& q, const JointVector& dq,
+              ContactMask contacts, const JointVector& tau);
+
+  // The contacts the last update used, and each foot's estimated vertical ground force (world
+  // z, N; 0 without torques).
+  ContactMask contacts() const { return contacts_used_; }
+  double footForceZ(int foot) const { return foot_force_z_[foot]; }
 
   Eigen::Vector3d basePosition() const { return {x_[0][0], x_[1][0], x_[2][0]}; }
   Eigen::Vector3d baseVelocityWorld() const { return {x_[0][1], x_[1][1], x_[2][1]}; }
@@ -113,6 +128,12 @@ class StateEstimator {
   Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d omega_ = Eigen::Vector3d::Zero();
   JointVector q_joints_ = JointVector::Zero(), dq_joints_ = JointVector::Zero();
+  std::array<std::array<int, 3>, kNumFeet> leg_columns_{};  // each foot's leg joints (v index)
+  ContactMask contacts_used_ = kAllFeet;
+  std::array<double, kNumFeet> foot_force_z_{};
+
+  void step(const ImuSample& imu, const JointVector& q, const JointVector& dq, ContactMask contacts,
+            const JointVector* tau);
 
   // Work space, members so that update() stays off the heap and the stack stays small.
   Eigen::VectorXd q_fk_;

@@ -158,10 +158,11 @@ ScenarioEvent parse_event(const YAML::Node& node, const SimConfig& config, const
     e.kind = EventKind::kGaitCommand;
     e.gait.mode = enum_by_name(body, "mode", dds::Mode::kStand, dds::kModeCount, inner);
     e.gait.gait = enum_by_name(body, "gait", dds::Gait::kStand, dds::kGaitCount, inner);
-    e.gait.step_period = number(body, "step_period", inner, e.gait.step_period, 0.0, 100.0);
-    e.gait.duty_factor = number(body, "duty_factor", inner, e.gait.duty_factor, 0.0, 1.0);
-    e.gait.step_height = number(body, "step_height", inner, e.gait.step_height, 0.0, 10.0);
-    e.gait.body_height = number(body, "body_height", inner, e.gait.body_height, 0.0, 10.0);
+    // Unset parameters are sent as 0, which the daemon reads as its configured default.
+    e.gait.step_period = number(body, "step_period", inner, 0.0, 0.0, 100.0);
+    e.gait.duty_factor = number(body, "duty_factor", inner, 0.0, 0.0, 1.0);
+    e.gait.step_height = number(body, "step_height", inner, 0.0, 0.0, 10.0);
+    e.gait.body_height = number(body, "body_height", inner, 0.0, 0.0, 10.0);
     e.velocity = read_velocity(body, inner);
     read_repeat(body, e, inner);
   } else if (kind == "cmd_vel") {

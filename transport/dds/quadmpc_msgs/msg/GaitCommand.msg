@@ -16,6 +16,7 @@ uint8 GAIT_PACE=3
 uint8 GAIT_BOUND=4
 uint8 GAIT_PRONK=5
 
+# step_period, duty_factor, step_height and body_height: 0 asks for the robot's default.
 std_msgs/Header header
 uint8 mode
 uint8 gait

@@ -1,7 +1,8 @@
 # The simulator's ground truth (quadmpc-sim only; tests and plots use it, never the daemon),
 # published on /quadmpc/sim/ground_truth (best effort) at the simulator's ground-truth rate.
 
-std_msgs/Header header                  # stamp: simulated time; frame_id: the world frame
+std_msgs/Header header                  # stamp: the start (CLOCK_MONOTONIC) + simulated time;
+                                        # frame_id: the world frame
 string child_frame_id                   # the base link
 geometry_msgs/Pose pose                 # base pose in the world frame (orientation base -> world)
 geometry_msgs/Vector3 linear_velocity   # base velocity in the world frame, m/s

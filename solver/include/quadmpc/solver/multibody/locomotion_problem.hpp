@@ -8,8 +8,9 @@
 // stance feet become the knot's contacts (with force regularization toward an equal share of the
 // weight and a linearized friction cone), swing feet track a swing arc from where they lifted off
 // toward a Raibert-style foothold (under the hip at touchdown, plus half the stance-time travel),
-// and the base tracks the commanded velocity, height and heading, with state and control
-// regularization, joint-limit barriers and torque bounds (for Box-FDDP).
+// and the base tracks the commanded velocity, height and heading, with state regularization,
+// control regularization toward the nominal posture's holding torques for the knot's stance
+// feet, joint-limit barriers and torque bounds (for Box-FDDP).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -31,11 +32,17 @@ struct LocomotionSettings {
   int cone_facets = 4;
   double baumgarte_kp = 0.0;
   double baumgarte_kd = 50.0;
-  // Cost weights.
+  double foot_radius = 0.0;  // height of a foot frame above the ground it stands on
+  // Cost weights. The state regularization weighs each tangent direction by
+  // w_state · state_weights[i]; an empty state_weights uses the built-in profile (base x, y free,
+  // height and attitude stiff, posture, velocities; see makeCosts). The terminal knot's state
+  // weight is terminal_scale times the running one.
+  Eigen::VectorXd state_weights;
+  double terminal_scale = 10.0;
   double w_state = 1e1;
   double w_control = 1e-2;
   double w_swing = 1e6;
-  double w_base_velocity = 1e2;
+  double w_base_velocity = 1e2;  // 0 leaves the base-velocity term out
   double w_force = 1e-3;
   double w_cone = 1e2;
   double w_joint_limits = 1e4;
@@ -93,7 +100,8 @@ class LocomotionProblem {
   KnotTerms terminal_terms_{};
   std::shared_ptr<ShootingProblem> problem_;
   std::vector<std::array<Eigen::Vector3d, 4>> targets_;
-  dynamics::Data pin_;  // for the feet's positions at x0
+  std::array<Eigen::VectorXd, 16> holding_;  // control reference per stance mask
+  dynamics::Data pin_;                       // for the feet's positions at x0
   Eigen::VectorXd xref_;
 };
 

@@ -41,6 +41,7 @@ class CommandFilter {
   std::optional<std::string> check_gait(const GaitRequest& request) const;
 
  private:
+  GaitParameters initial_;  // what a 0 in a gait command stands for
   void reject(std::string_view what, std::string reason);
 
   CommandLimits limits_;

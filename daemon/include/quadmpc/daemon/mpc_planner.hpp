@@ -1,0 +1,90 @@
+#pragma once
+// One MPC cycle of the solver thread, without any I/O or threading: from the newest state
+// estimate and command to a time-stamped policy.
+//
+//   1. the gait scheduler follows the estimate's clock and sets the contact schedule over the
+//      horizon (the commanded gait while the safety machine is in LOCOMOTE, else stand);
+//   2. the locomotion problem's knots are updated in place (contacts, swing arcs, references);
+//   3. the previous solution is shifted by the elapsed time (the warm start);
+//   4. a fixed number of Box-FDDP iterations run;
+//   5. the result is written, every field, into the policy slot the caller hands in.
+//
+// Allocation-free after the first plan() (the tests count allocations).
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "quadmpc/daemon/command_rate_limiter.hpp"
+#include "quadmpc/daemon/daemon_config.hpp"
+#include "quadmpc/daemon/estimate_mailbox.hpp"
+#include "quadmpc/daemon/gait_scheduler.hpp"
+#include "quadmpc/daemon/policy.hpp"
+#include "quadmpc/dds/commands.hpp"
+#include "quadmpc/solver/multibody/locomotion_problem.hpp"
+#include "quadmpc/solver/solver_box_fddp.hpp"
+#include "quadmpc/solver/warm_start.hpp"
+
+namespace quadmpc::daemon {
+
+struct PlanStats {
+  std::uint64_t seq = 0;
+  double solve_s = 0.0;  // wall time of the whole plan() call
+  double cost = 0.0;
+  double gap_norm = 0.0;
+  int iterations = 0;
+  bool warm = false;      // started from the shifted previous solution
+  bool finite = true;     // the solution had no NaN or Inf (else nothing was published)
+  Eigen::Vector3d velocity_command = Eigen::Vector3d::Zero();  // after the rate limiter
+  GaitType gait = GaitType::Stand;
+};
+
+// The locomotion settings the daemon's config describes (knots, dt, friction, weights).
+solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj);
+// The standing state [q; v] of the config's standing pose, in the model's joint order.
+Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model);
+
+class MpcPlanner {
+ public:
+  // Builds the problem and the solver (allocates). Throws std::invalid_argument when the
+  // horizon does not fit a Policy (knots > kMaxKnots).
+  MpcPlanner(std::shared_ptr<const dynamics::Model> model, const DaemonConfig& config);
+
+  // Plans from `estimate` under `command` and fills `out`. Returns false (and leaves `out`
+  // unpublishable: n = 0) when the solver produced non-finite numbers; the next plan then
+  // starts cold.
+  bool plan(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command, Policy& out);
+
+  // Forgets the warm start and the gait phase (the MPC stopped driving).
+  void reset();
+
+  const PlanStats& stats() const { return stats_; }
+  const GaitScheduler& scheduler() const { return scheduler_; }
+  const solver::LocomotionProblem& problem() const { return *problem_; }
+  const solver::SolverBoxFDDP& solver() const { return *solver_; }
+  int knots() const { return knots_; }
+  double dt() const { return dt_; }
+
+ private:
+  GaitType wantedGait(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command) const;
+
+  std::shared_ptr<const dynamics::Model> model_;
+  int knots_;
+  double dt_;
+  int iterations_;
+  GaitType default_gait_;
+  std::unique_ptr<solver::LocomotionProblem> problem_;
+  std::unique_ptr<solver::SolverBoxFDDP> solver_;
+  std::unique_ptr<solver::SolutionShifter> shifter_;
+  solver::TimedSolution previous_, shifted_;
+  bool have_previous_ = false;
+  std::array<Gait, kNumGaitTypes> gaits_;
+  GaitScheduler scheduler_;
+  CommandRateLimiter limiter_;
+  std::int64_t last_t_ns_ = 0;
+  std::array<ContactMask, kMaxKnots> schedule_{};
+  std::array<solver::StanceMask, kMaxKnots> stance_{};
+  Eigen::VectorXd x0_;
+  PlanStats stats_;
+};
+
+}  // namespace quadmpc::daemon

@@ -1,0 +1,206 @@
+#include "quadmpc/daemon/mpc_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "quadmpc/dynamics/configuration.hpp"
+
+namespace quadmpc::daemon {
+namespace {
+
+RateLimits rateLimits(const DaemonConfig& config) {
+  RateLimits r;
+  r.max_velocity = {config.commands.max_forward_speed, config.commands.max_lateral_speed,
+                    config.commands.max_yaw_rate};
+  return r;  // accelerations: RateLimits' defaults (1 m/s², 3 rad/s²)
+}
+
+std::array<Gait, kNumGaitTypes> gaitTable(const GaitDefaults& defaults) {
+  std::array<Gait, kNumGaitTypes> table;
+  for (int i = 0; i < kNumGaitTypes; ++i) {
+    table[i] = defaultGait(static_cast<GaitType>(i));
+    // The config's period and duty factor apply to the two-beat gaits the robot uses; the walk
+    // keeps its own four-beat table (a 0.5 duty factor would leave it on two feet).
+    const auto type = static_cast<GaitType>(i);
+    if (type == GaitType::Trot || type == GaitType::Pace || type == GaitType::Bound) {
+      table[i].period_s = defaults.step_period;
+      table[i].duty = defaults.duty_factor;
+    }
+  }
+  return table;
+}
+
+bool finite(const Policy& p) {
+  for (int k = 0; k < p.n; ++k) {
+    if (!p.us[k].allFinite() || !p.Ks[k].allFinite() || !p.xs[k].allFinite()) return false;
+  }
+  return p.xs[p.n].allFinite();
+}
+
+}  // namespace
+
+solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj) {
+  const SolverConfig& s = config.solver;
+  const SolverWeights& w = s.weights;
+  solver::LocomotionSettings out;
+  for (int f = 0; f < kNumFeet; ++f) out.feet[f] = config.robot.feet[f];
+  out.knots = s.knots;
+  out.dt = s.dt;
+  out.mu = s.friction_coefficient;
+  out.foot_radius = config.robot.foot_radius;
+  // Tangent directions: base x, y (left to the velocity task), z, roll, pitch, yaw; joints;
+  // base linear and angular velocity; joint velocities.
+  out.state_weights.resize(2 * (6 + nj));
+  out.state_weights << 0.0, 0.0, w.base_position, w.base_orientation, w.base_orientation,
+      w.base_orientation, Eigen::VectorXd::Constant(nj, w.joint_position),
+      Eigen::VectorXd::Constant(3, w.base_linear_velocity),
+      Eigen::VectorXd::Constant(3, w.base_angular_velocity),
+      Eigen::VectorXd::Constant(nj, w.joint_velocity);
+  out.w_state = 1.0;
+  out.terminal_scale = w.terminal_scale;
+  out.w_base_velocity = 0.0;  // the state term already tracks the commanded base velocity
+  out.w_control = w.torque;
+  out.w_force = w.contact_force;
+  out.w_swing = w.swing_foot;
+  out.w_cone = w.friction_cone;
+  out.torque_bounds = true;
+  return out;
+}
+
+Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(model.nq + model.nv);
+  x.head(model.nq) = dynamics::neutral(model);
+  x[2] = config.robot.standing_height;
+  for (int j = 0; j < model.nj(); ++j) {
+    const auto it = config.robot.standing_joints.find(model.joint_names[j]);
+    if (it == config.robot.standing_joints.end())
+      throw std::invalid_argument("no standing angle for joint " + model.joint_names[j]);
+    x[7 + j] = it->second;
+  }
+  return x;
+}
+
+MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const DaemonConfig& config)
+    : model_(std::move(model)),
+      knots_(config.solver.knots),
+      dt_(config.solver.dt),
+      iterations_(config.solver.iterations),
+      default_gait_(gaitFromString(config.gaits.gait).value_or(GaitType::Trot)),
+      gaits_(gaitTable(config.gaits)),
+      scheduler_(gaits_),
+      limiter_(rateLimits(config)),
+      x0_(model_->nq + model_->nv) {
+  if (knots_ < 1 || knots_ > kMaxKnots) {
+    throw std::invalid_argument("solver.knots must be in [1, " + std::to_string(kMaxKnots) + "]");
+  }
+  if (model_->nq != kNq || model_->nv != kNv) {
+    throw std::invalid_argument("MpcPlanner: the model is not a 12-joint floating-base robot");
+  }
+  const Eigen::VectorXd x_nominal = standingState(config, *model_);
+  problem_ = std::make_unique<solver::LocomotionProblem>(model_, x_nominal,
+                                                         locomotionSettings(config, model_->nj()));
+  problem_->problem()->setThreads(config.solver.threads);
+  solver_ = std::make_unique<solver::SolverBoxFDDP>(problem_->problem());
+  shifter_ = std::make_unique<solver::SolutionShifter>(problem_->state());
+  const int nx = model_->nq + model_->nv, ndx = 2 * model_->nv, nu = model_->nj();
+  previous_ = solver::TimedSolution(knots_, nx, ndx, nu);
+  shifted_ = solver::TimedSolution(knots_, nx, ndx, nu);
+  previous_.dts.assign(static_cast<std::size_t>(knots_), dt_);
+  shifted_.dts.assign(static_cast<std::size_t>(knots_), dt_);
+}
+
+void MpcPlanner::reset() {
+  have_previous_ = false;
+  scheduler_ = GaitScheduler(gaits_);
+  limiter_.reset();
+}
+
+GaitType MpcPlanner::wantedGait(const EstimateSnapshot& estimate,
+                                const dds::CommandSnapshot& command) const {
+  if (static_cast<SafetyState>(estimate.safety_state) != SafetyState::Locomote)
+    return GaitType::Stand;
+  if (command.gait.mode != dds::Mode::kLocomote) return GaitType::Stand;
+  const auto g = static_cast<GaitType>(command.gait.gait);
+  return g == GaitType::Stand ? default_gait_ : g;
+}
+
+bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command,
+                      Policy& out) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::int64_t t_ns = estimate.t_ns;
+  const double elapsed = last_t_ns_ > 0 && t_ns > last_t_ns_ ? (t_ns - last_t_ns_) * 1e-9 : 0.0;
+  last_t_ns_ = t_ns;
+
+  // Contact schedule over the horizon.
+  const GaitType gait = wantedGait(estimate, command);
+  scheduler_.request(gait);
+  scheduler_.advance(elapsed);
+  scheduler_.contactSchedule(dt_, knots_, schedule_.data());
+  for (int k = 0; k < knots_; ++k) stance_[k] = schedule_[k];
+
+  // Velocity command: zero unless locomoting, limited in rate.
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  if (gait != GaitType::Stand || scheduler_.gait() != GaitType::Stand) {
+    const dds::Velocity v = command.velocity_at(t_ns);
+    if (gait != GaitType::Stand) target = {v.vx, v.vy, v.yaw_rate};
+  }
+  const Eigen::Vector3d& vcmd = limiter_.step(target, elapsed);
+
+  solver::LocomotionCommand lc;
+  lc.vx = vcmd.x();
+  lc.vy = vcmd.y();
+  lc.yaw_rate = vcmd.z();
+  lc.body_height = command.gait.body_height;
+  lc.step_height = command.gait.step_height;
+
+  x0_.head(kNq) = estimate.q;
+  x0_.tail(kNv) = estimate.v;
+  problem_->update(x0_, std::span<const solver::StanceMask>(stance_.data(), knots_), lc);
+
+  // Warm start: the previous solution shifted to now; cold: x0 everywhere, holding torques.
+  // Time is kept relative to the first plan so that doubles stay exact to the nanosecond.
+  const double t = elapsed + previous_.t0;
+  if (have_previous_) {
+    shifter_->shift(previous_, t, shifted_, problem_->problem().get());
+    solver::loadGuess(shifted_, *solver_);
+    shifted_.t0 = t;
+  } else {
+    for (int k = 0; k <= knots_; ++k) solver_->mutableXs()[k] = x0_;
+    for (int k = 0; k < knots_; ++k) solver_->mutableUs()[k] = problem_->knot(k).quasiStatic(x0_);
+  }
+  solver_->solveInPlace(iterations_);
+
+  out.t0_ns = t_ns;
+  out.dt = dt_;
+  out.n = knots_;
+  out.seq = ++stats_.seq;
+  for (int k = 0; k < knots_; ++k) {
+    out.xs[k] = solver_->xs()[k];
+    out.us[k] = solver_->us()[k];
+    out.Ks[k] = solver_->K()[k];
+    out.contacts[k] = schedule_[k];
+  }
+  out.xs[knots_] = solver_->xs()[knots_];
+
+  stats_.finite = finite(out);
+  stats_.warm = have_previous_;
+  stats_.cost = solver_->cost();
+  stats_.gap_norm = solver_->gapNorm();
+  stats_.iterations = solver_->iterations();
+  stats_.velocity_command = vcmd;
+  stats_.gait = scheduler_.gait();
+  if (stats_.finite) {
+    previous_.assign(*solver_, t);
+    have_previous_ = true;
+  } else {
+    out.n = 0;
+    have_previous_ = false;
+  }
+  stats_.solve_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return stats_.finite;
+}
+
+}  // namespace quadmpc::daemon

@@ -1,0 +1,49 @@
+#include "quadmpc/daemon/telemetry_recorder.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace quadmpc::daemon {
+namespace {
+
+std::ofstream openCsv(const std::filesystem::path& path, const char* header) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out << header << '\n';
+  return out;
+}
+
+}  // namespace
+
+TelemetryRecorder::TelemetryRecorder(const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw std::runtime_error("cannot create " + directory + ": " + ec.message());
+  const std::filesystem::path dir(directory);
+  control_ = openCsv(dir / "control.csv",
+                     "t,lateness_us,state,contacts,policy_seq,flags,x,y,z,vx,vy,vz,qx,qy,qz,qw");
+  solves_ = openCsv(dir / "solves.csv",
+                    "t,seq,solve_ms,cost,gap_norm,vx_cmd,vy_cmd,yaw_rate_cmd,gait,contacts,warm");
+}
+
+void TelemetryRecorder::tick(const TelemetryRecord& r) {
+  control_ << r.t_ns * 1e-9 << ',' << r.lateness_ns * 1e-3 << ',' << int{r.safety_state} << ','
+           << int{r.contacts} << ',' << r.policy_seq << ',' << r.evaluator_flags;
+  for (float x : r.base_position) control_ << ',' << x;
+  for (float x : r.base_velocity) control_ << ',' << x;
+  for (float x : r.base_orientation) control_ << ',' << x;
+  control_ << '\n';
+}
+
+void TelemetryRecorder::solve(const SolveRecord& r) {
+  solves_ << r.t_ns * 1e-9 << ',' << r.seq << ',' << r.solve_ns * 1e-6 << ',' << r.cost << ','
+          << r.gap_norm << ',' << r.vx_cmd << ',' << r.vy_cmd << ',' << r.yaw_rate_cmd << ','
+          << int{r.gait} << ',' << int{r.contacts} << ',' << int{r.warm} << '\n';
+}
+
+void TelemetryRecorder::flush() {
+  control_.flush();
+  solves_.flush();
+}
+
+}  // namespace quadmpc::daemon

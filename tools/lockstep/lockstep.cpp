@@ -1,0 +1,217 @@
+#include "lockstep.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/mpc_planner.hpp"
+#include "quadmpc/dynamics/kinematics.hpp"
+#include "quadmpc/sim/sim_config.hpp"
+#include "quadmpc/sim/simulation.hpp"
+
+namespace quadmpc::lockstep {
+namespace {
+
+using daemon::SafetyState;
+
+constexpr std::int64_t kEpochNs = 1'000'000'000;  // tick times start here (0 means "never")
+
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+std::uint64_t framesSent(daemon::ControlLoop& loop) {
+  std::uint64_t n = 0;
+  for (std::size_t b = 0; b < loop.busCount(); ++b) n += loop.bus(b).bus().stats().frames_sent;
+  return n;
+}
+
+std::uint64_t framesTaken(const sim::Simulation& s) {
+  std::uint64_t n = 0;
+  for (std::size_t b = 0; b < s.bus_count(); ++b) n += s.bus_counters(b).frames_in;
+  return n;
+}
+
+// The loopback may deliver a datagram a moment after sendto returns: serve until the simulator
+// took every frame the loop sent (at most 1 s, a silent or lossy motor aside).
+void serveAll(sim::Simulation& s, std::uint64_t expected) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  s.serve_buses();
+  while (framesTaken(s) < expected && std::chrono::steady_clock::now() < give_up) {
+    s.serve_buses();
+  }
+}
+
+}  // namespace
+
+Result run(const Options& options, const std::function<void(const Sample&)>& progress) {
+  std::vector<std::string> buses;
+  const char* names[] = {"FL", "FR", "RL", "RR"};
+  for (int b = 0; b < 4; ++b) {
+    buses.push_back(std::string(names[b]) + "=udp://127.0.0.1:" +
+                    std::to_string(options.udp_port_base + b));
+  }
+  sim::SimConfig sim_config = sim::load_sim_config(options.config);
+  sim::apply_bus_overrides(sim_config, buses);
+  const daemon::DaemonConfig config =
+      daemon::loadDaemonConfig(options.config, buses, options.settings);
+  const auto model = std::make_shared<const dynamics::Model>(
+      daemon::buildRobotModel(config));
+
+  sim::Simulation simulation(sim_config);  // first on each port: the hub
+  auto shared = std::make_unique<daemon::SharedState>();
+  daemon::ControlLoop loop(config, *model, *shared);
+  daemon::MpcPlanner planner(model, config);
+
+  dds::CommandSnapshot command;
+  command.gait.mode = dds::Mode::kPassive;
+  command.gait.step_height = config.gaits.step_height;
+  command.gait.body_height = config.gaits.body_height;
+  command.gait.step_period = config.gaits.step_period;
+  command.gait.duty_factor = config.gaits.duty_factor;
+  command.velocity_timeout_s = 1e9;  // scripted commands hold until the next event
+  shared->commands.publish(command);
+
+  Result result;
+  const double dt = simulation.timestep();
+  const int ticks = static_cast<int>(std::llround(options.duration / dt));
+  std::size_t next_event = 0;
+  int publish_at = -1;
+  double push_until = -1.0;
+  bool planner_active = false;
+  sim::GroundTruth truth;
+  dynamics::Data kin(*model);
+  Eigen::VectorXd q_truth = Eigen::VectorXd::Zero(model->nq);
+  std::array<int, 4> foot_frames{};
+  for (int f = 0; f < 4; ++f) foot_frames[f] = model->frameId(config.robot.feet[f]);
+  std::vector<int> joint_of_motor;  // model joint index of each motor-table entry
+  for (const auto& m : config.motors.motors) {
+    for (int j = 0; j < model->nj(); ++j)
+      if (model->joint_names[j] == m.joint) joint_of_motor.push_back(j);
+  }
+  for (int k = 0; k < ticks; ++k) {
+    const double t = k * dt;
+    const std::int64_t now_ns = kEpochNs + static_cast<std::int64_t>(std::llround(t * 1e9));
+
+    // Scripted events.
+    while (next_event < options.events.size() && options.events[next_event].t <= t + 1e-9) {
+      const Event& e = options.events[next_event++];
+      switch (e.kind) {
+        case Event::Kind::Command:
+          command.gait.mode = e.mode;
+          command.gait.gait = e.gait;
+          command.velocity = e.velocity;
+          command.has_velocity = true;
+          command.velocity_stamp_ns = now_ns;
+          ++command.sequence;
+          shared->commands.publish(command);
+          break;
+        case Event::Kind::Push:
+          simulation.set_trunk_wrench(e.force, Eigen::Vector3d::Zero());
+          push_until = t + e.duration;
+          break;
+        case Event::Kind::SilenceMotor:
+          simulation.set_motor_silent(static_cast<std::size_t>(e.motor), true);
+          break;
+        case Event::Kind::EStop:
+          command.estop_latched = true;
+          ++command.sequence;
+          shared->commands.publish(command);
+          break;
+      }
+    }
+    if (push_until >= 0.0 && t >= push_until) {
+      simulation.set_trunk_wrench(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+      push_until = -1.0;
+    }
+
+    // Simulator: answer the previous tick's frames, step, IMU.
+    serveAll(simulation, framesSent(loop));
+    const sim::StepOutputs stepped = simulation.step();
+    if (stepped.imu) {
+      daemon::ImuMail& m = shared->imu.writeSlot();
+      const sim::ImuReading& r = simulation.imu_reading();
+      m.sample.orientation = r.orientation;
+      m.sample.gyro = r.angular_velocity;
+      m.sample.accel = r.linear_acceleration;
+      m.stamp_ns = now_ns;
+      shared->imu.publish();
+    }
+    for (std::size_t b = 0; b < loop.busCount(); ++b) loop.bus(b).bus().wait_readable(2);
+
+    loop.tick(now_ns, 0, false);
+    loop.transitions().drain([&](const daemon::TransitionRecord& r) {
+      result.transitions.push_back(std::to_string((r.t_ns - kEpochNs) * 1e-9) + ": " +
+                                   toString(r.from) + " -> " + toString(r.to) + " (" +
+                                   toString(r.reason) + "): " + r.text);
+    });
+    shared->telemetry.drain([](const daemon::TelemetryRecord&) {});
+
+    // The solver, on simulated time.
+    if (publish_at == k) {
+      shared->policy.handoff.publish();
+      publish_at = -1;
+    }
+    const daemon::EstimateSnapshot* estimate = shared->estimates.read();
+    const bool active = estimate && daemon::plannerActive(estimate->safety_state);
+    if (!active && planner_active) planner.reset();
+    planner_active = active;
+    if (active && publish_at < 0 && k % options.solve_every == 0) {
+      daemon::Policy& slot = shared->policy.handoff.writeSlot();
+      const bool ok = planner.plan(*estimate, command, slot);
+      result.solve_s.push_back(planner.stats().solve_s);
+      ++result.solves;
+      if (ok) {
+        publish_at = k + std::max(options.solve_latency, 0);
+        if (publish_at == k) {
+          shared->policy.handoff.publish();
+          publish_at = -1;
+        }
+      } else {
+        ++result.failed_solves;
+        shared->policy.solver_failure.store(true);
+      }
+    }
+
+    // Record.
+    simulation.compute_ground_truth(truth);
+    Sample s;
+    s.t = t;
+    s.state = static_cast<int>(loop.state());
+    s.contacts = loop.core().lastEvaluation().contacts;
+    s.position = truth.position;
+    s.yaw = yawOf(truth.orientation);
+    const Eigen::Matrix3d heading =
+        Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    s.velocity = heading.transpose() * truth.linear_velocity;
+    s.yaw_rate = (truth.orientation * truth.angular_velocity).z();
+    s.tilt = std::acos(std::clamp((truth.orientation * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+    if (estimate) {
+      s.estimate = estimate->q.head<3>();
+      s.estimate_velocity = estimate->v.head<3>();
+    }
+    s.command = planner.stats().velocity_command;
+    const auto& c = loop.lastCommands();
+    for (double tau : c.tau_ff) s.max_torque = std::max(s.max_torque, std::abs(tau));
+    q_truth.head<3>() = truth.position;
+    q_truth.segment<4>(3) = truth.orientation.coeffs();
+    const Eigen::VectorXd qj = simulation.joint_positions();
+    for (std::size_t m = 0; m < joint_of_motor.size(); ++m) q_truth[7 + joint_of_motor[m]] = qj[m];
+    dynamics::forwardKinematics(*model, kin, q_truth);
+    for (int f = 0; f < 4; ++f)
+      s.feet[f] = dynamics::updateFramePlacement(*model, kin, foot_frames[f]).p;
+    s.plan_cost = planner.stats().cost;
+    s.plan_gap = planner.stats().gap_norm;
+    s.plan_iterations = planner.stats().iterations;
+    s.plan_z_end = planner.solver().xs().back()[2];
+    s.plan_gain = planner.solver().K().front().cwiseAbs().maxCoeff();
+    result.samples.push_back(s);
+    if (progress && k % options.progress_every == 0) progress(s);
+  }
+  return result;
+}
+
+}  // namespace quadmpc::lockstep

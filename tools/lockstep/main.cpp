@@ -1,0 +1,119 @@
+// quadmpc-lockstep: runs the daemon's control and MPC path against the simulated robot in
+// lockstep on simulated time (see lockstep.hpp) and prints what happened: for tuning the MPC
+// and reproducing closed-loop behaviour without the timing of a real run.
+//
+//   quadmpc-lockstep [--config FILE] [--duration S] [--scenario stand|trot|turn|push]
+//                    [--vx V] [--yaw-rate W] [--solve-every N] [--latency N]
+//                    [--set KEY=VALUE]... [--csv FILE]
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "lockstep.hpp"
+
+using quadmpc::lockstep::Event;
+
+int main(int argc, char** argv) {
+  quadmpc::lockstep::Options o;
+  std::string scenario = "stand", csv;
+  double vx = 0.5, yaw_rate = 0.5;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--config") o.config = value();
+    else if (a == "--duration") o.duration = std::stod(value());
+    else if (a == "--scenario") scenario = value();
+    else if (a == "--vx") vx = std::stod(value());
+    else if (a == "--yaw-rate") yaw_rate = std::stod(value());
+    else if (a == "--solve-every") o.solve_every = std::stoi(value());
+    else if (a == "--latency") o.solve_latency = std::stoi(value());
+    else if (a == "--set") o.settings.push_back(value());
+    else if (a == "--csv") csv = value();
+    else if (a == "--port") o.udp_port_base = std::stoi(value());
+    else if (a == "--print-every") o.progress_every = std::stoi(value());
+    else {
+      std::fprintf(stderr,
+                   "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
+                   "stand|trot|turn|push] [--vx V] [--yaw-rate W] [--solve-every N] [--latency "
+                   "N] [--set KEY=VALUE]... [--csv FILE] [--port P]\n");
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  Event stand;
+  stand.t = 0.05;
+  stand.mode = quadmpc::dds::Mode::kStand;
+  o.events.push_back(stand);
+  if (scenario != "stand") {
+    Event go;
+    go.t = 3.0;
+    go.mode = quadmpc::dds::Mode::kLocomote;
+    go.gait = quadmpc::dds::Gait::kTrot;
+    if (scenario == "turn") go.velocity.yaw_rate = yaw_rate;
+    else go.velocity.vx = vx;
+    o.events.push_back(go);
+  }
+  if (scenario == "push") {
+    Event push;
+    push.t = 6.0;
+    push.kind = Event::Kind::Push;
+    push.force = {0.0, 40.0, 0.0};
+    push.duration = 0.1;
+    o.events.push_back(push);
+  }
+
+  const auto r = quadmpc::lockstep::run(o, [](const quadmpc::lockstep::Sample& s) {
+    std::printf("t %5.2f state %d z %.4f (est %.4f) v %+.3f %+.3f wz %+.3f cmd %+.2f %+.2f tilt "
+                "%.3f tau %.1f | cost %.3g gap %.2g it %d z_end %.4f K %.3g\n",
+                s.t, s.state, s.position.z(), s.estimate.z(), s.velocity.x(), s.velocity.y(),
+                s.yaw_rate, s.command.x(), s.command.z(), s.tilt, s.max_torque, s.plan_cost,
+                s.plan_gap, s.plan_iterations, s.plan_z_end, s.plan_gain);
+    std::printf("      est v %+.3f %+.3f contacts %x feet", s.estimate_velocity.x(),
+                s.estimate_velocity.y(), s.contacts);
+    for (const auto& p : s.feet) std::printf("  %+.3f %+.3f %+.3f", p.x(), p.y(), p.z());
+    std::printf("  base %+.3f %+.3f\n", s.position.x(), s.position.y());
+  });
+  for (const auto& t : r.transitions) std::printf("%s\n", t.c_str());
+  std::vector<double> solve = r.solve_s;
+  std::sort(solve.begin(), solve.end());
+  if (!solve.empty())
+    std::printf("solves %d (failed %d), plan() median %.2f ms p90 %.2f ms\n", r.solves,
+                r.failed_solves, 1e3 * solve[solve.size() / 2], 1e3 * solve[solve.size() * 9 / 10]);
+  {
+    // Means over the second half of the run (settled).
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    double zmin = 1e9, zmax = -1e9, tilt = 0.0;
+    int n = 0;
+    for (const auto& s : r.samples) {
+      if (s.t < 0.5 * o.duration) continue;
+      sum += Eigen::Vector4d(s.velocity.x(), s.velocity.y(), s.yaw_rate, s.position.z());
+      zmin = std::min(zmin, s.position.z());
+      zmax = std::max(zmax, s.position.z());
+      tilt = std::max(tilt, s.tilt);
+      ++n;
+    }
+    if (n > 0) {
+      sum /= n;
+      std::printf("second half: mean vx %.3f vy %.3f wz %.3f z %.4f (min %.4f max %.4f) max tilt %.3f\n",
+                  sum[0], sum[1], sum[2], sum[3], zmin, zmax, tilt);
+    }
+  }
+  if (!csv.empty()) {
+    std::ofstream out(csv);
+    out << "t,state,x,y,z,vx,vy,yaw,yaw_rate,tilt,est_z,cmd_vx,cmd_vy,cmd_wz,max_tau\n";
+    for (const auto& s : r.samples)
+      out << s.t << ',' << s.state << ',' << s.position.x() << ',' << s.position.y() << ','
+          << s.position.z() << ',' << s.velocity.x() << ',' << s.velocity.y() << ',' << s.yaw
+          << ',' << s.yaw_rate << ',' << s.tilt << ',' << s.estimate.z() << ',' << s.command.x()
+          << ',' << s.command.y() << ',' << s.command.z() << ',' << s.max_torque << '\n';
+  }
+  return 0;
+}
