@@ -51,6 +51,7 @@ add_subdirectory(dds)
 add_subdirectory(vm)
 add_subdirectory(daemon)
 add_subdirectory(sim)
+add_subdirectory(lockstep)
 
 # The executables the tsan preset runs: `cmake --build build/tsan --target threading_tests`.
 get_property(threading_tests GLOBAL PROPERTY QUADMPC_THREADING_TESTS)

@@ -129,6 +129,14 @@ GaitType MpcPlanner::wantedGait(const EstimateSnapshot& estimate,
 bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command,
                       Policy& out) {
   const auto started = std::chrono::steady_clock::now();
+  if (!estimate.q.allFinite() || !estimate.v.allFinite()) {
+    // Nothing sensible can be planned from a broken estimate; the control thread damps on its
+    // own NaN check, and the next good estimate starts cold.
+    out.n = 0;
+    stats_.finite = false;
+    have_previous_ = false;
+    return false;
+  }
   const std::int64_t t_ns = estimate.t_ns;
   const double elapsed = last_t_ns_ > 0 && t_ns > last_t_ns_ ? (t_ns - last_t_ns_) * 1e-9 : 0.0;
   last_t_ns_ = t_ns;

@@ -32,8 +32,8 @@ struct PlanStats {
   double cost = 0.0;
   double gap_norm = 0.0;
   int iterations = 0;
-  bool warm = false;      // started from the shifted previous solution
-  bool finite = true;     // the solution had no NaN or Inf (else nothing was published)
+  bool warm = false;   // started from the shifted previous solution
+  bool finite = true;  // the solution had no NaN or Inf (else nothing was published)
   Eigen::Vector3d velocity_command = Eigen::Vector3d::Zero();  // after the rate limiter
   GaitType gait = GaitType::Stand;
 };
@@ -50,8 +50,8 @@ class MpcPlanner {
   MpcPlanner(std::shared_ptr<const dynamics::Model> model, const DaemonConfig& config);
 
   // Plans from `estimate` under `command` and fills `out`. Returns false (and leaves `out`
-  // unpublishable: n = 0) when the solver produced non-finite numbers; the next plan then
-  // starts cold.
+  // unpublishable: n = 0) when the estimate or the solution has non-finite numbers; the next
+  // plan then starts cold.
   bool plan(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command, Policy& out);
 
   // Forgets the warm start and the gait phase (the MPC stopped driving).

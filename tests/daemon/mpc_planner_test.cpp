@@ -1,0 +1,162 @@
+// MpcPlanner, the solver thread's cycle, on the shipped q12 config without a simulator: the
+// policy it writes, the gait schedule it follows, the warm start, allocation-free re-planning,
+// and what it does with a broken estimate.
+#include "quadmpc/daemon/mpc_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "alloc_counter.hpp"
+#include "quadmpc/dynamics/kinematics.hpp"
+#include "quadmpc/dynamics/center_of_mass.hpp"
+#include "quadmpc/dynamics/contact_dynamics.hpp"
+#include "test_paths.hpp"
+
+namespace quadmpc::daemon {
+namespace {
+
+class MpcPlannerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config_ = loadDaemonConfig(test::source_path("config/q12.yaml"));
+    model_ = std::make_shared<const dynamics::Model>(buildRobotModel(config_));
+    planner_ = std::make_unique<MpcPlanner>(model_, config_);
+    policy_ = std::make_unique<Policy>();
+    const Eigen::VectorXd x = standingState(config_, *model_);
+    estimate_.t_ns = 1'000'000'000;
+    estimate_.q = x.head(kNq);
+    estimate_.v = x.tail(kNv);
+    estimate_.safety_state = static_cast<std::uint8_t>(SafetyState::Stand);
+    command_.gait.mode = dds::Mode::kStand;
+    command_.gait.body_height = config_.gaits.body_height;
+    command_.gait.step_height = config_.gaits.step_height;
+    command_.velocity_timeout_s = 1e9;
+  }
+  bool plan(std::int64_t dt_ns = 10'000'000) {
+    estimate_.t_ns += dt_ns;
+    ++estimate_.tick;
+    return planner_->plan(estimate_, command_, *policy_);
+  }
+  void locomote(double vx) {
+    estimate_.safety_state = static_cast<std::uint8_t>(SafetyState::Locomote);
+    command_.gait.mode = dds::Mode::kLocomote;
+    command_.gait.gait = dds::Gait::kTrot;
+    command_.velocity.vx = vx;
+    command_.has_velocity = true;
+    command_.velocity_stamp_ns = estimate_.t_ns;
+  }
+
+  DaemonConfig config_;
+  std::shared_ptr<const dynamics::Model> model_;
+  std::unique_ptr<MpcPlanner> planner_;
+  std::unique_ptr<Policy> policy_;
+  EstimateSnapshot estimate_;
+  dds::CommandSnapshot command_;
+};
+
+TEST_F(MpcPlannerTest, StandingPolicyHoldsTheRobotsWeight) {
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(plan());
+  const Policy& p = *policy_;
+  ASSERT_TRUE(p.wellFormed());
+  EXPECT_EQ(p.n, config_.solver.knots);
+  EXPECT_EQ(p.dt, config_.solver.dt);
+  EXPECT_EQ(p.t0_ns, estimate_.t_ns);
+  EXPECT_EQ(p.seq, 5u);
+  for (int k = 0; k < p.n; ++k) EXPECT_EQ(p.contacts[k], kAllFeet);
+  // The planned torques hold the robot: in the contact dynamics (computed here, not by the
+  // solver) the base barely accelerates and the feet carry m·g.
+  dynamics::Data data(*model_);
+  dynamics::ContactSet feet;
+  feet.frame = dynamics::ReferenceFrame::LocalWorldAligned;
+  dynamics::forwardKinematics(*model_, data, estimate_.q);
+  for (const auto& name : config_.robot.feet) {
+    const int id = model_->frameId(name);
+    feet.add(id, dynamics::updateFramePlacement(*model_, data, id).p);
+  }
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(kNv);
+  tau.tail(kNu) = p.us[0];
+  dynamics::contactDynamics(*model_, data, estimate_.q, estimate_.v, tau, feet);
+  EXPECT_LT(data.ddq.head<3>().norm(), 0.5) << data.ddq.head<6>().transpose();
+  double vertical = 0.0;
+  for (int f = 0; f < 4; ++f) vertical += data.lambda[3 * f + 2];
+  EXPECT_NEAR(vertical, dynamics::totalMass(*model_) * 9.81, 0.05 * 12.72 * 9.81);
+  // The plan stays at the standing pose.
+  EXPECT_LT((p.xs[p.n].head<3>() - estimate_.q.head<3>()).norm(), 0.01);
+  EXPECT_LT(p.xs[p.n].tail(kNv).norm(), 0.05);
+}
+
+TEST_F(MpcPlannerTest, TrotCommandFollowsTheGaitScheduleAndCommand) {
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(plan());
+  locomote(0.5);
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(plan());  // 2 s: the velocity ramp is done
+  const Policy& p = *policy_;
+  EXPECT_EQ(planner_->stats().gait, GaitType::Trot);
+  EXPECT_NEAR(planner_->stats().velocity_command.x(), 0.5, 1e-9);
+  // Over the horizon, only diagonal pairs (trot, duty 0.6: both pairs in double support in
+  // between) and every knot's contacts as the scheduler previews them.
+  std::array<ContactMask, kMaxKnots> schedule{};
+  planner_->scheduler().contactSchedule(p.dt, p.n, schedule.data());
+  int diagonal = 0;
+  for (int k = 0; k < p.n; ++k) {
+    EXPECT_EQ(p.contacts[k], schedule[k]) << k;
+    const ContactMask c = p.contacts[k];
+    EXPECT_TRUE(c == kAllFeet || c == 0b1001 || c == 0b0110) << int{c};
+    diagonal += c != kAllFeet;
+  }
+  EXPECT_GT(diagonal, p.n / 2);
+  // The plan moves forward at about the command (its base x over the horizon).
+  const double advance = p.xs[p.n][0] - p.xs[0][0];
+  EXPECT_GT(advance / (p.n * p.dt), 0.2);
+}
+
+TEST_F(MpcPlannerTest, ReplanningIsWarmAndDoesNotAllocate) {
+  locomote(0.3);
+  ASSERT_TRUE(plan());
+  EXPECT_FALSE(planner_->stats().warm);
+  ASSERT_TRUE(plan());  // the first warm plan sizes nothing new, but let it settle once more
+  std::uint64_t allocations = 0;
+  for (int i = 0; i < 30; ++i) {
+    // Elapsed times that are not whole knots, as on the robot.
+    test::AllocationScope scope;
+    ASSERT_TRUE(plan(7'300'000));
+    allocations += scope.allocations();
+    EXPECT_TRUE(planner_->stats().warm);
+  }
+  EXPECT_EQ(allocations, 0u);
+}
+
+TEST_F(MpcPlannerTest, ABrokenEstimateIsNeverPublishedAndTheNextPlanStartsCold) {
+  ASSERT_TRUE(plan());
+  estimate_.v[7] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(plan());
+  EXPECT_FALSE(planner_->stats().finite);
+  EXPECT_EQ(policy_->n, 0);  // not well formed: the handoff must not carry it
+  EXPECT_FALSE(policy_->wellFormed());
+  estimate_.v[7] = 0.0;
+  EXPECT_TRUE(plan());
+  EXPECT_FALSE(planner_->stats().warm);
+  EXPECT_TRUE(policy_->wellFormed());
+}
+
+TEST_F(MpcPlannerTest, StandsWhenTheSafetyMachineIsNotLocomoting) {
+  command_.gait.mode = dds::Mode::kLocomote;  // asked for, but the machine is in STAND
+  command_.gait.gait = dds::Gait::kTrot;
+  command_.velocity.vx = 0.5;
+  command_.has_velocity = true;
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(plan());
+  EXPECT_EQ(planner_->stats().gait, GaitType::Stand);
+  EXPECT_EQ(planner_->stats().velocity_command.norm(), 0.0);
+  for (int k = 0; k < policy_->n; ++k) EXPECT_EQ(policy_->contacts[k], kAllFeet);
+}
+
+TEST_F(MpcPlannerTest, HorizonLongerThanAPolicyIsRefused) {
+  DaemonConfig c = config_;
+  c.solver.knots = kMaxKnots + 1;
+  EXPECT_THROW(MpcPlanner(model_, c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadmpc::daemon

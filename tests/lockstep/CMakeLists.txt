@@ -1,0 +1,6 @@
+# The daemon's control and MPC path against the MuJoCo robot on simulated time (tools/lockstep):
+# repeatable closed-loop checks, independent of this machine's load.
+if(TARGET quadmpc_lockstep)
+  quadmpc_add_gtest(lockstep_closed_loop_test SOURCES closed_loop_test.cpp
+    LIBS quadmpc_lockstep LABELS integration TIMEOUT 300)
+endif()

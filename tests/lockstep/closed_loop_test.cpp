@@ -1,0 +1,194 @@
+// quadmpcd's control tick, estimator, safety machine and MPC (MpcPlanner) driving the simulated
+// robot over udp:// CAN, in lockstep on simulated time (tools/lockstep). The results depend on
+// the code only, not on this machine's speed, so these are the closed-loop checks with tight
+// figures; tests/daemon/daemon_sim_test.cpp runs the same as real-time processes.
+#include "lockstep.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "quadmpc/daemon/safety_machine.hpp"
+#include "test_paths.hpp"
+
+namespace quadmpc::lockstep {
+namespace {
+
+using daemon::SafetyState;
+
+Options options(double duration) {
+  static int instance = 0;
+  Options o;
+  o.config = test::source_path("config/q12.yaml");
+  o.duration = duration;
+  o.udp_port_base = 43000 + static_cast<int>(::getpid() % 400) * 20 + 4 * (instance++ % 5);
+  Event stand;
+  stand.t = 0.05;
+  stand.mode = dds::Mode::kStand;
+  o.events.push_back(stand);
+  return o;
+}
+
+Event locomote(double t, double vx, double yaw_rate) {
+  Event e;
+  e.t = t;
+  e.mode = dds::Mode::kLocomote;
+  e.gait = dds::Gait::kTrot;
+  e.velocity.vx = vx;
+  e.velocity.yaw_rate = yaw_rate;
+  return e;
+}
+
+struct Window {
+  double vx = 0, vy = 0, wz = 0, z_min = 1e9, z_max = -1e9, tilt = 0;
+  bool all_in_state = true;
+};
+
+Window window(const Result& r, double from, double to, SafetyState state) {
+  Window w;
+  int n = 0;
+  for (const auto& s : r.samples) {
+    if (s.t < from || s.t >= to) continue;
+    w.vx += s.velocity.x();
+    w.vy += s.velocity.y();
+    w.wz += s.yaw_rate;
+    w.z_min = std::min(w.z_min, s.position.z());
+    w.z_max = std::max(w.z_max, s.position.z());
+    w.tilt = std::max(w.tilt, s.tilt);
+    w.all_in_state = w.all_in_state && s.state == static_cast<int>(state);
+    ++n;
+  }
+  if (n > 0) {
+    w.vx /= n;
+    w.vy /= n;
+    w.wz /= n;
+  }
+  return w;
+}
+
+std::string transitions(const Result& r) {
+  std::string s;
+  for (const auto& t : r.transitions) s += t + "\n";
+  return s;
+}
+
+TEST(LockstepClosedLoop, StandsUpAndTheMpcHoldsTheBodyHeightFor10Seconds) {
+  const Result r = run(options(13.0));
+  // STAND_UP takes 2 s of joint PD, then the MPC (STAND) holds the commanded 0.285 m.
+  const Window w = window(r, 3.0, 13.0, SafetyState::Stand);
+  std::printf("MPC stand 10 s: height %.4f..%.4f m, tilt < %.4f rad, %d solves\n", w.z_min,
+              w.z_max, w.tilt, r.solves);
+  EXPECT_TRUE(w.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(w.z_min - 0.285), 0.01);
+  EXPECT_LT(std::abs(w.z_max - 0.285), 0.01);
+  EXPECT_LT(w.tilt, 0.02);
+  EXPECT_EQ(r.failed_solves, 0);
+}
+
+TEST(LockstepClosedLoop, TrotsAtTheCommandedVelocity) {
+  Options o = options(14.0);
+  o.events.push_back(locomote(3.0, 0.5, 0.0));
+  const Result r = run(o);
+  // 1 m/s² command ramp, then 8 s counted.
+  const Window w = window(r, 6.0, 14.0, SafetyState::Locomote);
+  std::printf("trot 0.5 m/s: forward %.3f lateral %.3f m/s, yaw rate %.3f rad/s, height "
+              "%.3f..%.3f m, tilt < %.3f\n",
+              w.vx, w.vy, w.wz, w.z_min, w.z_max, w.tilt);
+  EXPECT_TRUE(w.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(w.vx - 0.5), 0.05);
+  EXPECT_LT(std::abs(w.vy), 0.05);
+  EXPECT_GT(w.z_min, 0.24);
+  EXPECT_LT(w.tilt, 0.1);
+}
+
+TEST(LockstepClosedLoop, TurnsInPlace) {
+  Options o = options(12.0);
+  o.events.push_back(locomote(3.0, 0.0, 0.5));
+  const Result r = run(o);
+  const Window w = window(r, 6.0, 12.0, SafetyState::Locomote);
+  std::printf("turn 0.5 rad/s: yaw rate %.3f rad/s, forward %.3f lateral %.3f m/s\n", w.wz, w.vx,
+              w.vy);
+  EXPECT_TRUE(w.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(w.wz - 0.5), 0.05);
+  EXPECT_LT(std::abs(w.vx), 0.1);
+  EXPECT_LT(std::abs(w.vy), 0.1);
+}
+
+TEST(LockstepClosedLoop, RecoversFromA40NewtonLateralPushWhileTrotting) {
+  Options o = options(14.0);
+  o.events.push_back(locomote(3.0, 0.5, 0.0));
+  Event push;
+  push.t = 8.0;
+  push.kind = Event::Kind::Push;
+  push.force = {0.0, 40.0, 0.0};
+  push.duration = 0.1;
+  o.events.push_back(push);
+  const Result r = run(o);
+  const Window during = window(r, 8.0, 10.0, SafetyState::Locomote);
+  const Window after = window(r, 10.0, 14.0, SafetyState::Locomote);
+  double peak = 0.0;
+  for (const auto& s : r.samples)
+    if (s.t >= 8.0 && s.t < 10.0) peak = std::max(peak, std::abs(s.velocity.y()));
+  std::printf("push: peak lateral %.3f m/s, tilt < %.3f; after: forward %.3f lateral %.3f\n", peak,
+              during.tilt, after.vx, after.vy);
+  EXPECT_TRUE(during.all_in_state && after.all_in_state) << transitions(r);
+  EXPECT_GT(peak, 0.15);  // 4 N s on 12.7 kg is 0.31 m/s before the feet push back
+  EXPECT_GT(during.z_min, 0.22);
+  EXPECT_LT(during.tilt, 0.3);
+  EXPECT_LT(std::abs(after.vx - 0.5), 0.07);
+  EXPECT_LT(std::abs(after.vy), 0.07);
+}
+
+TEST(LockstepClosedLoop, ASilentMotorDampsWithinTheConfiguredFiveMilliseconds) {
+  // The shipped 5 ms motor timeout, on simulated time: no machine stall can fake it here.
+  Options o = options(6.0);
+  Event silence;
+  silence.t = 4.0;
+  silence.kind = Event::Kind::SilenceMotor;
+  silence.motor = 4;  // FR_thigh_joint
+  o.events.push_back(silence);
+  const Result r = run(o);
+  double damped_at = -1.0;
+  for (const auto& s : r.samples) {
+    if (s.t >= 4.0 && s.state == static_cast<int>(SafetyState::Damping)) {
+      damped_at = s.t;
+      break;
+    }
+  }
+  const std::string log = transitions(r);
+  std::printf("silent motor at 4.000 s -> DAMPING at %.3f s\n", damped_at);
+  ASSERT_GE(damped_at, 4.0) << log;
+  // The last reply came at most one tick before the silence; the timeout is strict (> 5 ms),
+  // and the tick that notices it is the one after: at most 5 ms + 2 ticks.
+  EXPECT_LE(damped_at - 4.0, 0.005 + 0.002 + 1e-9) << log;
+  EXPECT_NE(log.find("STAND -> DAMPING (motor timeout): motor 4 silent"), std::string::npos)
+      << log;
+  // Damping holds, and nothing else happens afterwards.
+  EXPECT_EQ(r.samples.back().state, static_cast<int>(SafetyState::Damping));
+}
+
+TEST(LockstepClosedLoop, EStopDampsOnTheNextTick) {
+  Options o = options(5.0);
+  Event estop;
+  estop.t = 4.0;
+  estop.kind = Event::Kind::EStop;
+  o.events.push_back(estop);
+  const Result r = run(o);
+  double damped_at = -1.0;
+  for (const auto& s : r.samples) {
+    if (s.state == static_cast<int>(SafetyState::Damping)) {
+      damped_at = s.t;
+      break;
+    }
+  }
+  std::printf("e-stop at 4.000 s -> DAMPING at %.3f s\n", damped_at);
+  EXPECT_NEAR(damped_at, 4.0, 0.0015) << transitions(r);
+  EXPECT_NE(transitions(r).find("STAND -> DAMPING (e-stop)"), std::string::npos)
+      << transitions(r);
+}
+
+}  // namespace
+}  // namespace quadmpc::lockstep
