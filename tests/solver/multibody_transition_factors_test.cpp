@@ -13,7 +13,6 @@
 namespace quadmpc::solver::test {
 namespace {
 
-
 // [Fx Fu] = [Jx 0] + Jδ·([N 0] + H·[Ax Au]) formed densely, independently of the knots' code.
 Eigen::MatrixXd denseFromFactors(const TransitionFactors& f) {
   const int nv = static_cast<int>(f.Ax->rows());

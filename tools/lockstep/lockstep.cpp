@@ -51,15 +51,14 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   std::vector<std::string> buses;
   const char* names[] = {"FL", "FR", "RL", "RR"};
   for (int b = 0; b < 4; ++b) {
-    buses.push_back(std::string(names[b]) + "=udp://127.0.0.1:" +
-                    std::to_string(options.udp_port_base + b));
+    buses.push_back(std::string(names[b]) +
+                    "=udp://127.0.0.1:" + std::to_string(options.udp_port_base + b));
   }
   sim::SimConfig sim_config = sim::load_sim_config(options.config);
   sim::apply_bus_overrides(sim_config, buses);
   const daemon::DaemonConfig config =
       daemon::loadDaemonConfig(options.config, buses, options.settings);
-  const auto model = std::make_shared<const dynamics::Model>(
-      daemon::buildRobotModel(config));
+  const auto model = std::make_shared<const dynamics::Model>(daemon::buildRobotModel(config));
 
   sim::Simulation simulation(sim_config);  // first on each port: the hub
   auto shared = std::make_unique<daemon::SharedState>();

@@ -51,14 +51,14 @@ struct Sample {
   double t = 0.0;
   int state = 0;  // SafetyState
   int contacts = 0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();   // ground truth, world
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   // ground truth, heading frame
-  double yaw = 0.0, yaw_rate = 0.0;                      // ground truth
-  double tilt = 0.0;                                     // base z vs world z, rad
-  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();   // estimated position
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();           // ground truth, world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();           // ground truth, heading frame
+  double yaw = 0.0, yaw_rate = 0.0;                             // ground truth
+  double tilt = 0.0;                                            // base z vs world z, rad
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();           // estimated position
   Eigen::Vector3d estimate_velocity = Eigen::Vector3d::Zero();  // estimated, base frame
-  Eigen::Vector3d command = Eigen::Vector3d::Zero();    // vx, vy, yaw rate after the limiter
-  double max_torque = 0.0;                               // |τ| commanded, N m
+  Eigen::Vector3d command = Eigen::Vector3d::Zero();  // vx, vy, yaw rate after the limiter
+  double max_torque = 0.0;                            // |τ| commanded, N m
   // The newest plan: cost, gap norm, iterations, planned base height at the horizon's end, and
   // the largest feedback gain.
   double plan_cost = 0.0, plan_gap = 0.0, plan_z_end = 0.0, plan_gain = 0.0;

@@ -29,17 +29,28 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--config") o.config = value();
-    else if (a == "--duration") o.duration = std::stod(value());
-    else if (a == "--scenario") scenario = value();
-    else if (a == "--vx") vx = std::stod(value());
-    else if (a == "--yaw-rate") yaw_rate = std::stod(value());
-    else if (a == "--solve-every") o.solve_every = std::stoi(value());
-    else if (a == "--latency") o.solve_latency = std::stoi(value());
-    else if (a == "--set") o.settings.push_back(value());
-    else if (a == "--csv") csv = value();
-    else if (a == "--port") o.udp_port_base = std::stoi(value());
-    else if (a == "--print-every") o.progress_every = std::stoi(value());
+    if (a == "--config")
+      o.config = value();
+    else if (a == "--duration")
+      o.duration = std::stod(value());
+    else if (a == "--scenario")
+      scenario = value();
+    else if (a == "--vx")
+      vx = std::stod(value());
+    else if (a == "--yaw-rate")
+      yaw_rate = std::stod(value());
+    else if (a == "--solve-every")
+      o.solve_every = std::stoi(value());
+    else if (a == "--latency")
+      o.solve_latency = std::stoi(value());
+    else if (a == "--set")
+      o.settings.push_back(value());
+    else if (a == "--csv")
+      csv = value();
+    else if (a == "--port")
+      o.udp_port_base = std::stoi(value());
+    else if (a == "--print-every")
+      o.progress_every = std::stoi(value());
     else {
       std::fprintf(stderr,
                    "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
@@ -57,8 +68,10 @@ int main(int argc, char** argv) {
     go.t = 3.0;
     go.mode = quadmpc::dds::Mode::kLocomote;
     go.gait = quadmpc::dds::Gait::kTrot;
-    if (scenario == "turn") go.velocity.yaw_rate = yaw_rate;
-    else go.velocity.vx = vx;
+    if (scenario == "turn")
+      go.velocity.yaw_rate = yaw_rate;
+    else
+      go.velocity.vx = vx;
     o.events.push_back(go);
   }
   if (scenario == "push") {
@@ -71,11 +84,12 @@ int main(int argc, char** argv) {
   }
 
   const auto r = quadmpc::lockstep::run(o, [](const quadmpc::lockstep::Sample& s) {
-    std::printf("t %5.2f state %d z %.4f (est %.4f) v %+.3f %+.3f wz %+.3f cmd %+.2f %+.2f tilt "
-                "%.3f tau %.1f | cost %.3g gap %.2g it %d z_end %.4f K %.3g\n",
-                s.t, s.state, s.position.z(), s.estimate.z(), s.velocity.x(), s.velocity.y(),
-                s.yaw_rate, s.command.x(), s.command.z(), s.tilt, s.max_torque, s.plan_cost,
-                s.plan_gap, s.plan_iterations, s.plan_z_end, s.plan_gain);
+    std::printf(
+        "t %5.2f state %d z %.4f (est %.4f) v %+.3f %+.3f wz %+.3f cmd %+.2f %+.2f tilt "
+        "%.3f tau %.1f | cost %.3g gap %.2g it %d z_end %.4f K %.3g\n",
+        s.t, s.state, s.position.z(), s.estimate.z(), s.velocity.x(), s.velocity.y(), s.yaw_rate,
+        s.command.x(), s.command.z(), s.tilt, s.max_torque, s.plan_cost, s.plan_gap,
+        s.plan_iterations, s.plan_z_end, s.plan_gain);
     std::printf("      est v %+.3f %+.3f contacts %x feet", s.estimate_velocity.x(),
                 s.estimate_velocity.y(), s.contacts);
     for (const auto& p : s.feet) std::printf("  %+.3f %+.3f %+.3f", p.x(), p.y(), p.z());
@@ -102,8 +116,9 @@ int main(int argc, char** argv) {
     }
     if (n > 0) {
       sum /= n;
-      std::printf("second half: mean vx %.3f vy %.3f wz %.3f z %.4f (min %.4f max %.4f) max tilt %.3f\n",
-                  sum[0], sum[1], sum[2], sum[3], zmin, zmax, tilt);
+      std::printf(
+          "second half: mean vx %.3f vy %.3f wz %.3f z %.4f (min %.4f max %.4f) max tilt %.3f\n",
+          sum[0], sum[1], sum[2], sum[3], zmin, zmax, tilt);
     }
   }
   if (!csv.empty()) {
@@ -111,9 +126,9 @@ int main(int argc, char** argv) {
     out << "t,state,x,y,z,vx,vy,yaw,yaw_rate,tilt,est_z,cmd_vx,cmd_vy,cmd_wz,max_tau\n";
     for (const auto& s : r.samples)
       out << s.t << ',' << s.state << ',' << s.position.x() << ',' << s.position.y() << ','
-          << s.position.z() << ',' << s.velocity.x() << ',' << s.velocity.y() << ',' << s.yaw
-          << ',' << s.yaw_rate << ',' << s.tilt << ',' << s.estimate.z() << ',' << s.command.x()
-          << ',' << s.command.y() << ',' << s.command.z() << ',' << s.max_torque << '\n';
+          << s.position.z() << ',' << s.velocity.x() << ',' << s.velocity.y() << ',' << s.yaw << ','
+          << s.yaw_rate << ',' << s.tilt << ',' << s.estimate.z() << ',' << s.command.x() << ','
+          << s.command.y() << ',' << s.command.z() << ',' << s.max_torque << '\n';
   }
   return 0;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // The solver thread of quadmpcd: it re-plans at solver.rate_hz (absolute deadlines) while the
-// MPC may drive, and idles otherwise. Each cycle: take the newest estimate (from the control thread) and command
-// (from the I/O thread), run MpcPlanner::plan into the handoff's write slot, publish it, and
-// push a SolveRecord for the I/O thread (log, status, report).
+// MPC may drive, and idles otherwise. Each cycle: take the newest estimate (from the control
+// thread) and command (from the I/O thread), run MpcPlanner::plan into the handoff's write slot,
+// publish it, and push a SolveRecord for the I/O thread (log, status, report).
 #include <cstdint>
 
 #include "quadmpc/daemon/daemon_config.hpp"
@@ -14,15 +14,15 @@ struct SharedState;
 
 struct SolveRecord {
   std::uint64_t seq = 0;
-  std::int64_t t_ns = 0;         // the estimate's time (the policy's t0)
-  std::int64_t started_ns = 0;   // when the cycle started, CLOCK_MONOTONIC
-  std::int64_t solve_ns = 0;     // plan() wall time
+  std::int64_t t_ns = 0;        // the estimate's time (the policy's t0)
+  std::int64_t started_ns = 0;  // when the cycle started, CLOCK_MONOTONIC
+  std::int64_t solve_ns = 0;    // plan() wall time
   double cost = 0.0;
   double gap_norm = 0.0;
   int iterations = 0;
   float vx_cmd = 0, vy_cmd = 0, yaw_rate_cmd = 0;  // after the rate limiter
-  std::uint8_t gait = 0;         // GaitType being executed
-  std::uint8_t contacts = 0;     // planned contacts at knot 0
+  std::uint8_t gait = 0;                           // GaitType being executed
+  std::uint8_t contacts = 0;                       // planned contacts at knot 0
   bool warm = false;
   bool finite = true;
 };
