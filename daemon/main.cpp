@@ -25,7 +25,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: quadmpcd --config FILE [--log-level L] [--check] [--bus NAME=SPEC]... [--set "
     "KEY=VALUE]...\n"
-    "                [--record DIR] [--help]\n"
+    "                [--record DIR] [--replay] [--help]\n"
     "\n"
     "  --config FILE     robot config (config/q12.yaml); every section is validated at start\n"
     "  --check           validate the config (URDF, motors, buses, limits) and exit:\n"
@@ -36,6 +36,8 @@ constexpr const char* kUsage =
     "  --set KEY=VALUE   replace one value of the config, e.g. --set safety.motor_timeout_s=0.2\n"
     "                    (a simulator on a loaded machine answers late; repeatable)\n"
     "  --record DIR      write DIR/control.csv (every tick) and DIR/solves.csv (every solve)\n"
+    "  --replay          listen only, for replayed logs: decode, estimate and step the safety\n"
+    "                    machine, never send a frame, no MPC (daemon/README.md, \"Replay\")\n"
     "\n"
     "Commands arrive over DDS (rt/quadmpc/gait_cmd, rt/cmd_vel, rt/quadmpc/estop; see\n"
     "quadmpc-ctl), status goes out on rt/quadmpc/status, rt/joint_states, rt/odom.\n"
@@ -52,7 +54,7 @@ void onSignal(int sig) {
 
 int main(int argc, char** argv) {
   std::string config_path, log_level = "info";
-  bool check = false;
+  bool check = false, replay = false;
   std::vector<std::string> bus_overrides, settings;
   std::string record_dir;
   for (int i = 1; i < argc; ++i) {
@@ -79,6 +81,8 @@ int main(int argc, char** argv) {
       settings.push_back(value());
     } else if (a == "--record") {
       record_dir = value();
+    } else if (a == "--replay") {
+      replay = true;
     } else {
       std::fprintf(stderr, "quadmpcd: unknown option '%s'\n%s", a.c_str(), kUsage);
       return 2;
@@ -138,6 +142,8 @@ int main(int argc, char** argv) {
     const quadmpc::dynamics::Model& model = *model_ptr;
     auto shared = std::make_unique<quadmpc::daemon::SharedState>();
     quadmpc::daemon::ControlLoop loop(config, model, *shared);
+    loop.setListenOnly(replay);
+    if (replay) spdlog::info("replay: listen-only, no MPC; the safety machine arms itself");
     spdlog::info(
         "quadmpcd: {} on {} buses ({}), control at {} Hz", config_path, loop.busCount(),
         [&] {
@@ -171,12 +177,14 @@ int main(int argc, char** argv) {
     });
     while (!shared->io_ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
 
-    std::thread solver([&] {
-      if (const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.solver);
-          !failed.empty())
-        spdlog::warn("solver thread scheduling not applied: {}", failed);
-      quadmpc::daemon::runSolverThread(config, model_ptr, *shared);
-    });
+    std::thread solver;
+    if (!replay)
+      solver = std::thread([&] {
+        if (const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.solver);
+            !failed.empty())
+          spdlog::warn("solver thread scheduling not applied: {}", failed);
+        quadmpc::daemon::runSolverThread(config, model_ptr, *shared);
+      });
     std::thread control([&] {
       const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.control);
       if (!failed.empty()) {
@@ -199,7 +207,7 @@ int main(int argc, char** argv) {
     }
     shared->stop.store(true);
     control.join();
-    solver.join();
+    if (solver.joinable()) solver.join();
     spdlog::info("motors disabled");
     io.join();
     spdlog::info("stopped");

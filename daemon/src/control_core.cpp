@@ -37,6 +37,8 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
                         commands_.kd[j] * (commands_.dq_des[j] - in.dq[j]) + commands_.tau_ff[j];
     }
     estimator_.update(in.imu, in.q, in.dq, planned, applied_tau_);
+  } else if (in.use_measured_tau) {
+    estimator_.update(in.imu, in.q, in.dq, planned, in.measured_tau);
   } else {
     estimator_.update(in.imu, in.q, in.dq, planned);
   }

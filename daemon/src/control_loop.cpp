@@ -20,6 +20,19 @@ bool isErrorStatus(can::MotorStatus s) {
   return s != can::MotorStatus::kEnabled && s != can::MotorStatus::kDisabled;
 }
 
+// What an IMU on a level base at rest reads: the replay's stand-in when no IMU sample arrives,
+// so the estimator runs on the legs alone (zero tilt, height and velocity from kinematics).
+ImuSample levelImuAtRest(const dynamics::Model& model, const std::string& imu_frame,
+                         double gravity) {
+  ImuSample s;
+  Eigen::Matrix3d R_base_imu = Eigen::Matrix3d::Identity();
+  if (!imu_frame.empty() && model.hasFrame(imu_frame))
+    R_base_imu = model.frames[model.frameId(imu_frame)].placement.R;
+  s.orientation = Eigen::Quaterniond(R_base_imu);
+  s.accel = R_base_imu.transpose() * Eigen::Vector3d(0.0, 0.0, gravity);
+  return s;
+}
+
 }  // namespace
 
 std::string applyThreadScheduling(const ThreadConfig& thread) {
@@ -46,6 +59,10 @@ ControlLoop::ControlLoop(const DaemonConfig& config, const dynamics::Model& mode
       shared_(shared),
       core_(model, makeControlCoreConfig(config, model), shared.policy.handoff, shared.telemetry) {
   core_.publishEstimatesTo(shared.estimates);
+  {
+    const StateEstimatorConfig estimator = makeControlCoreConfig(config, model).estimator;
+    level_imu_ = levelImuAtRest(model, estimator.imu_frame, estimator.gravity);
+  }
   period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / config.control.rate_hz));
   for (std::size_t b = 0; b < config.motors.buses.size(); ++b)
     buses_.push_back(std::make_unique<can::MotorBus>(config.motors, b));
@@ -117,10 +134,13 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
   ControlInputs& in = inputs_;
   in.now_ns = now_ns;
   in.lateness_ns = lateness_ns;
+  bool every_motor_answered = true;
   for (int j = 0; j < kNumJoints; ++j) {
     const auto& fb = buses_[slots_[j].bus]->feedback(slots_[j].k);
     in.q[j] = fb.joint.position;
     in.dq[j] = fb.joint.velocity;
+    in.measured_tau[j] = fb.joint.torque;
+    every_motor_answered = every_motor_answered && fb.count > 0;
     auto& h = in.motors[j];
     // A reply counts from the tick that received it: the health check then runs on the loop's
     // own clock (the same one in lockstep simulation and log replay, where frame stamps are
@@ -146,9 +166,27 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
     in.estop = in.estop || c->estop_latched || c->gait.mode == dds::Mode::kDamping;
   }
   in.solver_failure = shared_.policy.solver_failure.load(std::memory_order_relaxed);
+  if (listen_only_) {
+    // Replay: no operator and no IMU. The recorded motors' torques confirm the contacts, a
+    // level IMU at rest stands in until a sample arrives, and the machine arms itself with one
+    // StandUp request once every motor has answered. Without a solver it then stays in
+    // STAND_UP, where every fault check is live: faults move it to DAMPING with their reason,
+    // as on the robot, and nothing is ever actuated.
+    in.use_measured_tau = true;
+    in.request = SafetyRequest::None;
+    in.estop = false;
+    if (!armed_ && every_motor_answered) {
+      in.request = SafetyRequest::StandUp;
+      armed_ = true;
+    }
+  }
 
   const JointCommands& cmd = core_.tick(in);
   last_ = &cmd;
+  if (listen_only_) {
+    shared_.heartbeat.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
 
   // Enabling and disabling are special frames; the tick that sends one sends no command (the
   // motor answers either with feedback).
@@ -185,7 +223,8 @@ void ControlLoop::run() {
     const bool stopping = shared_.stop.load(std::memory_order_relaxed);
     if (stopping && stop_at == 0) {
       // From OFF there is nothing to damp.
-      const bool active = core_.safety().state() != SafetyState::Off;
+      // Listen-only actuates nothing: it stops at once.
+      const bool active = core_.safety().state() != SafetyState::Off && !listen_only_;
       stop_at =
           woke + (active ? static_cast<std::int64_t>(config_.safety.shutdown_damping_s * 1e9) : 0);
     }
@@ -215,7 +254,7 @@ void ControlLoop::run() {
     }
   }
   // Disable every motor, repeated because a frame may be lost; wait a little between sends.
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3 && !listen_only_; ++i) {
     sendSpecial(can::SpecialCommand::kDisable);
     const timespec pause = toTimespec(monotonicNowNs() + 2'000'000);
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &pause, nullptr);

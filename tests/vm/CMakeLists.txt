@@ -27,3 +27,14 @@ add_test(NAME can_vm.harness_skips_without_qemu
   COMMAND sh -c "PATH=/nonexistent /bin/bash \"$0\" --workdir \"$1\" -- true; [ $? -eq 77 ]"
     ${CMAKE_CURRENT_SOURCE_DIR}/vm-run ${CMAKE_CURRENT_BINARY_DIR}/vm-skip)
 set_tests_properties(can_vm.harness_skips_without_qemu PROPERTIES LABELS unit TIMEOUT 30)
+
+# The replay fixtures (tests/replay) through real SocketCAN: inside the VM, quadmpcd --replay
+# listens on vcan0..3 and canplayer plays each recorded log onto them.
+if(TARGET quadmpc-canlog)  # replay_test is defined in tests/replay, after this directory
+  add_test(NAME replay_vm.fixtures_through_vcan_with_canplayer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm-run --workdir ${CMAKE_CURRENT_BINARY_DIR}/vm-replay
+      --timeout 840 -- $<TARGET_FILE:replay_test>)
+  set_tests_properties(replay_vm.fixtures_through_vcan_with_canplayer PROPERTIES
+    LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK qemu_vm
+    ENVIRONMENT "QUADMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};QUADMPC_REPLAY_TRANSPORT=vcan")
+endif()

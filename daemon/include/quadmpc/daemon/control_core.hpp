@@ -42,6 +42,10 @@ struct ControlInputs {
   SafetyRequest request = SafetyRequest::None;
   bool estop = false;
   bool solver_failure = false;  // reported by the solver thread (NaN, divergence)
+  // Log replay (quadmpcd --replay) has no commanded torque: the motors' measured torques then
+  // confirm the scheduled contacts instead.
+  bool use_measured_tau = false;
+  StateEstimator::JointVector measured_tau = StateEstimator::JointVector::Zero();
 };
 
 // What each motor is told this tick, in the MIT-mode form the joint motors take:

@@ -98,6 +98,13 @@ class ControlLoop {
   void sendSpecial(can::SpecialCommand command);
   // Copies every bus's counters into the snapshot (control thread).
   void copyBusCounters(ControlSnapshot& out);
+  // Listen-only (quadmpcd --replay, set before run()): the loop decodes, estimates and steps the
+  // safety machine as usual but sends nothing, and arms the machine itself (see control_loop.cpp).
+  // Until an IMU sample arrives, the estimator sees a level base at rest.
+  void setListenOnly(bool on) {
+    listen_only_ = on;
+    if (on) inputs_.imu = level_imu_;
+  }
 
  private:
   struct JointSlot {
@@ -121,6 +128,9 @@ class ControlLoop {
   bool last_estop_latched_ = false;
   ControlSnapshot stats_;
   std::int64_t period_ns_ = 1'000'000;
+  bool listen_only_ = false;
+  bool armed_ = false;   // listen-only: the StandUp request that arms the machine was issued
+  ImuSample level_imu_;  // listen-only without an IMU: a level base at rest
 };
 
 // The I/O thread's body: DDS participant, command and IMU inputs, status and telemetry writers,

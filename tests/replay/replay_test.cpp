@@ -1,0 +1,309 @@
+// Replays recorded CAN traffic (tests/replay/fixtures/<name>/, recorded from quadmpc-sim and
+// quadmpcd by tools/replay/record-fixture) into `quadmpcd --replay` and compares what the
+// daemon decoded, estimated and decided with the fixture's expect.yaml.
+//
+// The transport comes from QUADMPC_REPLAY_TRANSPORT:
+//   udp  (default) the daemon's buses are udp://127.0.0.1:47301..47304 and
+//        `quadmpc-canlog replay` plays the log: runs on any machine (label integration);
+//   vcan the daemon listens on vcan0..3 and can-utils' canplayer plays the log: real SocketCAN,
+//        inside the qemu VM of tests/vm (label vm).
+//
+// The log's time and the daemon's clock are tied by the arming: the replay daemon arms its
+// safety machine (OFF -> STAND_UP) at the first tick after every motor has answered, which is
+// the log's first millisecond. Everything after the log's end is ignored (every motor then
+// falls silent, which a listening daemon rightly calls a motor timeout).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../daemon/child_process.hpp"
+#include "quadmpc/daemon/daemon_config.hpp"
+#include "quadmpc/dynamics/model.hpp"
+#include "test_paths.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using quadmpc::test::Child;
+namespace fs = std::filesystem;
+
+const char* const kBuses[] = {"FL", "FR", "RL", "RR"};
+
+bool onVcan() {
+  const char* t = std::getenv("QUADMPC_REPLAY_TRANSPORT");
+  return t != nullptr && std::string(t) == "vcan";
+}
+
+// The replay daemon's bus spec for bus b.
+std::string busSpec(int b) {
+  return onVcan() ? "vcan" + std::to_string(b) : "udp://127.0.0.1:" + std::to_string(47301 + b);
+}
+
+double stampOf(const std::string& line) {
+  return std::stod(line.substr(1, line.find(')') - 1));
+}
+
+// The fixture's four gzipped bus logs as one candump log in time order (one player for all).
+fs::path mergeLogs(const fs::path& fixture, const YAML::Node& files, const fs::path& dir) {
+  std::vector<std::pair<double, std::string>> lines;
+  for (const char* bus : kBuses) {
+    const fs::path plain = dir / (std::string(bus) + ".log");
+    const std::string cmd = "gzip -dc '" + (fixture / files[bus].as<std::string>()).string() +
+                            "' > '" + plain.string() + "'";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(plain);
+    for (std::string l; std::getline(in, l);)
+      if (!l.empty() && l[0] == '(') lines.emplace_back(stampOf(l), l);
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  const fs::path merged = dir / "replay.log";
+  std::ofstream out(merged);
+  for (const auto& [t, l] : lines) out << l << '\n';
+  return merged;
+}
+
+struct Row {
+  double t = 0;
+  int state = 0;
+  double z = 0, vx = 0, vy = 0;
+  std::array<double, 12> q{};
+};
+
+std::vector<Row> readControlCsv(const fs::path& path) {
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  std::map<std::string, int> col;
+  {
+    std::stringstream ss(header);
+    std::string name;
+    for (int i = 0; std::getline(ss, name, ','); ++i) col[name] = i;
+  }
+  std::vector<Row> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::atof(cell.c_str()));
+    if (v.size() < col.size()) continue;  // a row cut short by the stop
+    Row r;
+    r.t = v[col.at("t")];
+    r.state = static_cast<int>(v[col.at("state")]);
+    r.z = v[col.at("z")];
+    r.vx = v[col.at("vx")];
+    r.vy = v[col.at("vy")];
+    for (int j = 0; j < 12; ++j) {
+      char key[8];
+      std::snprintf(key, sizeof key, "q%d", j);
+      r.q[j] = v[col.at(key)];
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+struct Transition {
+  std::string from, to, reason, text;
+};
+
+// "safety: A -> B (reason): text" and "safety: A refused: text" lines of the daemon's log.
+std::vector<Transition> readTransitions(const std::string& log) {
+  static const std::regex moved(R"(safety: (\S+) -> (\S+) \(([^)]*)\): (.*)$)");
+  static const std::regex refused(R"(safety: (\S+) refused: (.*)$)");
+  std::vector<Transition> out;
+  std::stringstream ss(log);
+  for (std::string line; std::getline(ss, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, moved))
+      out.push_back({m[1], m[2], m[3], m[4]});
+    else if (std::regex_search(line, m, refused))
+      out.push_back({m[1], m[1], "refused", m[2]});
+  }
+  return out;
+}
+
+const char* const kStateNames[] = {"OFF", "STAND_UP", "STAND", "LOCOMOTE", "SIT_DOWN", "DAMPING"};
+
+class Replay : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Replay, DecodesEstimatesAndReactsAsExpected) {
+  const fs::path fixture = quadmpc::test::source_path("tests/replay/fixtures/" + GetParam());
+  const YAML::Node expect = YAML::LoadFile((fixture / "expect.yaml").string());
+  const fs::path dir = fs::temp_directory_path() /
+                       ("quadmpc-replay-" + GetParam() + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path log = mergeLogs(fixture, expect["log_files"], dir);
+  const double duration = expect["window_s"][1].as<double>() - expect["window_s"][0].as<double>();
+
+  // The replay runs on whatever DDS is there (nothing publishes in its domain).
+  ::setenv("CYCLONEDDS_URI",
+           ("file://" + quadmpc::test::source_path("config/dds/loopback.xml")).c_str(), 0);
+  ::setenv("ROS_DOMAIN_ID", "11", 1);
+  const std::string config = quadmpc::test::source_path("config/q12.yaml");
+  // A 0.2 s motor timeout, as the recording ran with: the VM and a loaded machine are late.
+  std::vector<std::string> argv = {QUADMPCD_PROGRAM, "--config",
+                                   config,           "--replay",
+                                   "--record",       (dir / "out").string(),
+                                   "--set",          "safety.motor_timeout_s=0.2"};
+  for (int b = 0; b < 4; ++b) {
+    argv.push_back("--bus");
+    argv.push_back(std::string(kBuses[b]) + "=" + busSpec(b));
+  }
+  Child daemon(argv, (dir / "daemon.log").string());
+  const auto ready_by = std::chrono::steady_clock::now() + 120s;
+  while (daemon.output().find("] ready") == std::string::npos) {
+    ASSERT_LT(std::chrono::steady_clock::now(), ready_by) << daemon.output();
+    ASSERT_EQ(daemon.wait(0ms), -1) << "quadmpcd exited:\n" << daemon.output();
+    std::this_thread::sleep_for(20ms);
+  }
+
+  std::string play;
+  if (onVcan()) {
+    play = "canplayer -I '" + log.string() + "'";
+    for (int b = 0; b < 4; ++b) play += " " + busSpec(b) + "=" + kBuses[b];
+  } else {
+    play = std::string(QUADMPC_CANLOG) + " replay '" + log.string() + "'";
+    for (int b = 0; b < 4; ++b) play += " --map " + busSpec(b) + "=" + kBuses[b];
+  }
+  const auto play_start = std::chrono::steady_clock::now();
+  ASSERT_EQ(std::system(play.c_str()), 0) << play;
+  const double play_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - play_start).count();
+  std::printf("%s: %.2f s of log played in %.2f s\n", GetParam().c_str(), duration, play_s);
+  std::this_thread::sleep_for(300ms);
+  daemon.signal(SIGINT);
+  ASSERT_EQ(daemon.wait(60s), 0) << daemon.output();
+
+  // The arming tick is the log's start.
+  const std::vector<Row> all = readControlCsv(dir / "out" / "control.csv");
+  const auto armed = std::find_if(all.begin(), all.end(), [](const Row& r) { return r.state; });
+  ASSERT_NE(armed, all.end()) << "the replay daemon never armed:\n" << daemon.output();
+  const double t0 = armed->t;
+  // The log ends with the last reply, which is the last change of a joint (at the latest when
+  // the player ended: the VM may stretch the playback). Later rows only hold the last values.
+  double log_end = 0.0;
+  for (auto it = armed + 1; it != all.end() && it->t - t0 <= std::max(duration, play_s); ++it)
+    if (it->q != (it - 1)->q) log_end = it->t - t0;
+  std::printf("%s: log end at %.3f s of the daemon's clock after arming\n", GetParam().c_str(),
+              log_end);
+  std::vector<Row> rows;
+  for (auto it = armed; it != all.end() && it->t - t0 <= log_end; ++it) rows.push_back(*it);
+  ASSERT_GT(rows.size(), 100u);
+
+  // Joints, against the log's feedback as transport/can's LogDecoder reads it.
+  {
+    const auto config_loaded = quadmpc::daemon::loadDaemonConfig(config, {}, {});
+    const auto model = quadmpc::daemon::buildRobotModel(config_loaded);
+    const YAML::Node joints = expect["joints"];
+    const double tol = joints["tolerance"].as<double>();
+    // First and last reply, extremes: none depends on the playback's pace, which the VM
+    // stretches unevenly (a mean over ticks would).
+    for (int j = 0; j < 12; ++j) {
+      const std::string& name = model.joint_names[j];
+      const YAML::Node e = joints["per_joint"][name];
+      ASSERT_TRUE(e) << name << " missing in expect.yaml";
+      double lo = 1e9, hi = -1e9;
+      for (const Row& r : rows) {
+        lo = std::min(lo, r.q[j]);
+        hi = std::max(hi, r.q[j]);
+      }
+      EXPECT_NEAR(rows.front().q[j], e["first"].as<double>(), tol) << name << " first";
+      EXPECT_NEAR(rows.back().q[j], e["last"].as<double>(), tol) << name << " last";
+      EXPECT_NEAR(lo, e["min"].as<double>(), tol) << name << " min";
+      EXPECT_NEAR(hi, e["max"].as<double>(), tol) << name << " max";
+    }
+  }
+
+  // The estimator, against the simulator's ground truth.
+  {
+    const YAML::Node est = expect["estimator"];
+    const double from = est["from_s"].as<double>(), until = est["until_s"].as<double>();
+    double n = 0, z = 0, vx = 0, vy = 0;
+    for (const Row& r : rows) {
+      if (r.t - t0 < from || r.t - t0 >= until) continue;
+      ++n;
+      z += r.z;
+      vx += r.vx;
+      vy += r.vy;
+    }
+    ASSERT_GT(n, 50) << "estimator window";
+    std::printf("%s: estimate z %.4f vx %.4f vy %.4f (truth %.4f %.4f %.4f)\n", GetParam().c_str(),
+                z / n, vx / n, vy / n, est["z"]["mean"].as<double>(),
+                est["vx"]["mean"].as<double>(), est["vy"]["mean"].as<double>());
+    EXPECT_NEAR(z / n, est["z"]["mean"].as<double>(), est["z"]["tolerance"].as<double>()) << "z";
+    EXPECT_NEAR(vx / n, est["vx"]["mean"].as<double>(), est["vx"]["tolerance"].as<double>())
+        << "vx";
+    EXPECT_NEAR(vy / n, est["vy"]["mean"].as<double>(), est["vy"]["tolerance"].as<double>())
+        << "vy";
+  }
+
+  // Safety: the transitions within the log, in order, with their reasons and times. Each state
+  // change in control.csv is one transition line of the log (refusals change nothing).
+  {
+    std::vector<double> change_times;
+    int state = 0;
+    for (const Row& r : all) {
+      if (r.state != state) change_times.push_back(r.t - t0);
+      state = r.state;
+    }
+    std::vector<Transition> got;
+    std::vector<double> got_times;
+    std::size_t k = 0;
+    for (const Transition& tr : readTransitions(daemon.output())) {
+      const bool refused = tr.reason == "refused";
+      const double t = refused ? -1.0 : (k < change_times.size() ? change_times[k] : 1e9);
+      if (!refused) ++k;
+      if (t > log_end + 0.05) break;
+      got.push_back(tr);
+      got_times.push_back(t);
+    }
+    const YAML::Node want = expect["safety"]["transitions"];
+    ASSERT_EQ(got.size(), want.size()) << daemon.output();
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const YAML::Node w = want[i];
+      EXPECT_EQ(got[i].from, w["from"].as<std::string>()) << i;
+      EXPECT_EQ(got[i].to, w["to"].as<std::string>()) << i;
+      EXPECT_EQ(got[i].reason, w["reason"].as<std::string>()) << i;
+      EXPECT_NE(got[i].text.find(w["text"].as<std::string>()), std::string::npos)
+          << i << ": '" << got[i].text << "'";
+      // Late by the VM's stretching at most; never early.
+      if (got_times[i] < 0.0) continue;  // a refusal: no state change to time it by
+      const double at = w["at"].as<double>();
+      const double slack = 0.1 + std::max(0.0, play_s - duration);
+      EXPECT_GE(got_times[i], at - 0.05) << i << " " << got[i].text;
+      EXPECT_LE(got_times[i], at + slack) << i << " " << got[i].text;
+      std::printf("%s: %s -> %s (%s): %s at %.3f s (expected %.3f s)\n", GetParam().c_str(),
+                  got[i].from.c_str(), got[i].to.c_str(), got[i].reason.c_str(),
+                  got[i].text.c_str(), got_times[i], at);
+    }
+    EXPECT_EQ(kStateNames[rows.back().state], expect["safety"]["final_state"].as<std::string>());
+  }
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+std::string fixtureTestName(const ::testing::TestParamInfo<std::string>& fixture) {
+  std::string name = fixture.param;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, Replay,
+                         ::testing::Values("trot", "motor-timeout", "motor-error"),
+                         fixtureTestName);
+
+}  // namespace
