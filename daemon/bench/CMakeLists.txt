@@ -15,3 +15,11 @@ target_link_libraries(quadmpc_daemon_loop_bench PRIVATE quadmpc_daemon_app quadm
 target_compile_definitions(quadmpc_daemon_loop_bench PRIVATE
   QUADMPC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/q12.yaml")
 quadmpc_target_defaults(quadmpc_daemon_loop_bench)
+
+# One solver-thread cycle with the shipped config: the MPC's achievable rate on one core.
+add_executable(quadmpc_daemon_planner_bench mpc_planner_bench.cpp)
+target_link_libraries(quadmpc_daemon_planner_bench PRIVATE quadmpc_daemon_app
+  benchmark::benchmark)
+target_compile_definitions(quadmpc_daemon_planner_bench PRIVATE
+  QUADMPC_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/q12.yaml")
+quadmpc_target_defaults(quadmpc_daemon_planner_bench)

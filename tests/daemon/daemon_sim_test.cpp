@@ -103,7 +103,10 @@ class DaemonWithSim : public ::testing::Test {
   }
 
   std::unique_ptr<Child> startSim(const std::string& scenario = "") {
-    std::vector<std::string> argv = {QUADMPC_SIM_PROGRAM, "--config", config(), "--duration", "60"};
+    // Real-time priority below the daemon's threads: the simulated robot keeps time even when
+    // the machine is busy (where permitted; otherwise it says so and runs normally).
+    std::vector<std::string> argv = {QUADMPC_SIM_PROGRAM, "--config", config(), "--duration", "60",
+                                     "--priority",        "50"};
     if (!scenario.empty()) {
       const auto path = (dir_ / "scenario.yaml").string();
       std::ofstream(path) << scenario;

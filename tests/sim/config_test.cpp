@@ -120,6 +120,11 @@ TEST(SimOptions, ParsesTheCommandLine) {
   EXPECT_THROW(parse_sim_options({"--config", "c", "--duration", "1s"}), UsageError);
   EXPECT_THROW(parse_sim_options({"--config", "c", "--bus", "FL"}), UsageError);
   EXPECT_THROW(parse_sim_options({"--config", "c", "--frobnicate"}), UsageError);
+  EXPECT_EQ(o.priority, 0);
+  EXPECT_EQ(parse_sim_options({"--config", "c", "--priority", "50"}).priority, 50);
+  EXPECT_THROW(parse_sim_options({"--config", "c", "--priority", "0"}), UsageError);
+  EXPECT_THROW(parse_sim_options({"--config", "c", "--priority", "100"}), UsageError);
+  EXPECT_THROW(parse_sim_options({"--config", "c", "--priority", "high"}), UsageError);
 }
 
 }  // namespace

@@ -17,6 +17,9 @@ options:
   --scenario FILE     timed events (pushes, payload, motor faults, frame loss, commands, stop)
   --fast              run as fast as possible instead of in real time
   --duration S        stop after S seconds of simulated time
+  --priority N        run at SCHED_FIFO priority N (1..99) where permitted, so a loaded
+                      machine does not delay the simulated robot (below the daemon's control
+                      thread, e.g. 50)
   --out DIR           write DIR/ground_truth.csv and DIR/<bus>.log (candump -l format)
   --bus NAME=SPEC     put bus NAME on SPEC instead (e.g. FL=udp://127.0.0.1:47000); repeatable
   --help              this text
@@ -55,6 +58,13 @@ SimOptions parse_sim_options(const std::vector<std::string>& args) {
       options.fast = true;
     } else if (arg == "--duration") {
       options.duration_s = parse_seconds(value());
+    } else if (arg == "--priority") {
+      const std::string& text = value();
+      int n = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+      if (ec != std::errc() || end != text.data() + text.size() || n < 1 || n > 99)
+        throw UsageError("--priority: expected 1..99, got '" + text + "'");
+      options.priority = n;
     } else if (arg == "--out") {
       options.out_dir = value();
     } else if (arg == "--bus") {

@@ -1,9 +1,13 @@
 #include "quadmpc/sim/sim_program.hpp"
 
 #include <poll.h>
+#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -65,6 +69,17 @@ class PngFrames : public FrameSink {
 }  // namespace
 
 RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& stop) {
+  if (options.priority > 0) {
+    // Before any thread exists, so DDS's threads inherit it. The loop sleeps in ppoll between
+    // steps, so a real-time priority does not starve anything; it keeps the robot's stand-in
+    // on time on a loaded machine.
+    sched_param p{};
+    p.sched_priority = options.priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+      std::fprintf(stderr, "quadmpc-sim: SCHED_FIFO %d not applied: %s\n", options.priority,
+                   std::strerror(errno));
+    }
+  }
   SimConfig config = load_sim_config(options.config_path);
   apply_bus_overrides(config, options.bus_overrides);
   std::optional<ScenarioRunner> scenario;

@@ -18,6 +18,7 @@ struct SimOptions {
   std::string config_path;
   std::optional<std::string> scenario_path;
   bool fast = false;
+  int priority = 0;  // SCHED_FIFO priority, 0: normal scheduling
   std::optional<double> duration_s;
   std::optional<std::string> out_dir;
   std::vector<std::string> bus_overrides;  // NAME=SPEC
