@@ -10,9 +10,9 @@
 #include <memory>
 
 #include "alloc_counter.hpp"
-#include "quadmpc/dynamics/kinematics.hpp"
 #include "quadmpc/dynamics/center_of_mass.hpp"
 #include "quadmpc/dynamics/contact_dynamics.hpp"
+#include "quadmpc/dynamics/kinematics.hpp"
 #include "test_paths.hpp"
 
 namespace quadmpc::daemon {

@@ -79,8 +79,8 @@ TEST(LockstepClosedLoop, StandsUpAndTheMpcHoldsTheBodyHeightFor10Seconds) {
   const Result r = run(options(13.0));
   // STAND_UP takes 2 s of joint PD, then the MPC (STAND) holds the commanded 0.285 m.
   const Window w = window(r, 3.0, 13.0, SafetyState::Stand);
-  std::printf("MPC stand 10 s: height %.4f..%.4f m, tilt < %.4f rad, %d solves\n", w.z_min,
-              w.z_max, w.tilt, r.solves);
+  std::printf("MPC stand 10 s: height %.4f..%.4f m, tilt < %.4f rad, %d solves\n", w.z_min, w.z_max,
+              w.tilt, r.solves);
   EXPECT_TRUE(w.all_in_state) << transitions(r);
   EXPECT_LT(std::abs(w.z_min - 0.285), 0.01);
   EXPECT_LT(std::abs(w.z_max - 0.285), 0.01);
@@ -94,9 +94,10 @@ TEST(LockstepClosedLoop, TrotsAtTheCommandedVelocity) {
   const Result r = run(o);
   // 1 m/s² command ramp, then 8 s counted.
   const Window w = window(r, 6.0, 14.0, SafetyState::Locomote);
-  std::printf("trot 0.5 m/s: forward %.3f lateral %.3f m/s, yaw rate %.3f rad/s, height "
-              "%.3f..%.3f m, tilt < %.3f\n",
-              w.vx, w.vy, w.wz, w.z_min, w.z_max, w.tilt);
+  std::printf(
+      "trot 0.5 m/s: forward %.3f lateral %.3f m/s, yaw rate %.3f rad/s, height "
+      "%.3f..%.3f m, tilt < %.3f\n",
+      w.vx, w.vy, w.wz, w.z_min, w.z_max, w.tilt);
   EXPECT_TRUE(w.all_in_state) << transitions(r);
   EXPECT_LT(std::abs(w.vx - 0.5), 0.05);
   EXPECT_LT(std::abs(w.vy), 0.05);
@@ -164,8 +165,7 @@ TEST(LockstepClosedLoop, ASilentMotorDampsWithinTheConfiguredFiveMilliseconds) {
   // The last reply came at most one tick before the silence; the timeout is strict (> 5 ms),
   // and the tick that notices it is the one after: at most 5 ms + 2 ticks.
   EXPECT_LE(damped_at - 4.0, 0.005 + 0.002 + 1e-9) << log;
-  EXPECT_NE(log.find("STAND -> DAMPING (motor timeout): motor 4 silent"), std::string::npos)
-      << log;
+  EXPECT_NE(log.find("STAND -> DAMPING (motor timeout): motor 4 silent"), std::string::npos) << log;
   // Damping holds, and nothing else happens afterwards.
   EXPECT_EQ(r.samples.back().state, static_cast<int>(SafetyState::Damping));
 }
@@ -186,8 +186,7 @@ TEST(LockstepClosedLoop, EStopDampsOnTheNextTick) {
   }
   std::printf("e-stop at 4.000 s -> DAMPING at %.3f s\n", damped_at);
   EXPECT_NEAR(damped_at, 4.0, 0.0015) << transitions(r);
-  EXPECT_NE(transitions(r).find("STAND -> DAMPING (e-stop)"), std::string::npos)
-      << transitions(r);
+  EXPECT_NE(transitions(r).find("STAND -> DAMPING (e-stop)"), std::string::npos) << transitions(r);
 }
 
 }  // namespace
