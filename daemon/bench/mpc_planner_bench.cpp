@@ -52,8 +52,12 @@ void run(benchmark::State& state, bool trot) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_MpcPlanStand(benchmark::State& state) { run(state, false); }
-void BM_MpcPlanTrot(benchmark::State& state) { run(state, true); }
+void BM_MpcPlanStand(benchmark::State& state) {
+  run(state, false);
+}
+void BM_MpcPlanTrot(benchmark::State& state) {
+  run(state, true);
+}
 BENCHMARK(BM_MpcPlanStand)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MpcPlanTrot)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -1,5 +1,6 @@
 #include "quadmpc/daemon/control_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace quadmpc::daemon {
@@ -22,6 +23,8 @@ ControlCore::ControlCore(const dynamics::Model& model, const ControlCoreConfig& 
       estimator_(model, config.estimator),
       evaluator_(model, config.evaluator),
       safety_(config.safety),
+      config_(config),
+      torque_limit_(config.evaluator.torque_limit),
       q_hat_(kNq),
       v_hat_(kNv) {}
 
@@ -76,7 +79,17 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
       c.kd.fill(out.kd);
       break;
     case ActuatorMode::Mpc:
-      for (int j = 0; j < kNumJoints; ++j) c.tau_ff[j] = eval.u[j];
+      if (config_.joint_impedance) {
+        for (int j = 0; j < kNumJoints; ++j) {
+          c.q_des[j] = eval.x_ref[7 + j];
+          c.dq_des[j] = eval.x_ref[kNq + 6 + j];
+          c.kp[j] = config_.impedance_kp;
+          c.kd[j] = config_.impedance_kd;
+          c.tau_ff[j] = std::clamp(eval.u_ff[j], -torque_limit_[j], torque_limit_[j]);
+        }
+      } else {
+        for (int j = 0; j < kNumJoints; ++j) c.tau_ff[j] = eval.u[j];
+      }
       break;
     case ActuatorMode::Damping:
       c.kd.fill(out.kd);

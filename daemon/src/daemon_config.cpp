@@ -573,6 +573,9 @@ DaemonConfig loadDaemonConfig(const std::string& path,
 
 ControlCoreConfig makeControlCoreConfig(const DaemonConfig& c, const dynamics::Model& model) {
   ControlCoreConfig cc;
+  cc.joint_impedance = c.control.mode == ControlMode::JointImpedance;
+  cc.impedance_kp = c.control.impedance_kp;
+  cc.impedance_kd = c.control.impedance_kd;
   cc.evaluator.torque_limit = Policy::Control::Constant(c.control.torque_limit);
   cc.evaluator.max_policy_age_ns = static_cast<std::int64_t>(c.safety.max_policy_age_s * 1e9);
   auto& s = cc.safety;

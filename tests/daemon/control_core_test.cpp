@@ -134,6 +134,33 @@ TEST(DaemonControlCore, StandUpUsesJointPdThenThePolicyDrives) {
   EXPECT_FLOAT_EQ(r.base_orientation[3], 1.0f);
 }
 
+TEST(DaemonControlCore, JointImpedanceModeSendsThePolicysReferenceToTheDrivers) {
+  ControlCoreConfig config = coreConfig();
+  config.joint_impedance = true;
+  config.impedance_kp = 20.0;
+  config.impedance_kd = 0.5;
+  auto handoff = std::make_unique<PolicyHandoff>();
+  auto ring = std::make_unique<TelemetryRing>();
+  ControlCore core(q12(), config, *handoff, *ring);
+  ControlInputs in = sensors(kStart, legPose(0.0, 1.1, -2.6));
+  in.request = SafetyRequest::StandUp;
+  core.tick(in);
+  const std::int64_t t = kStart + 1000 * kMs;
+  publishStandingPolicy(*handoff, t, 1);
+  // The joints sit 0.1 rad off the plan: in torque mode a gain would act here; in impedance
+  // mode the drivers' PD does, around the policy's reference.
+  const JointCommands& c = core.tick(sensors(t, legPose(0.1, 0.9, -1.4)));
+  ASSERT_EQ(c.mode, ActuatorMode::Mpc);
+  const auto plan = legPose(0.0, 0.8, -1.5);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_NEAR(c.q_des[j], plan[j], 1e-12) << j;
+    EXPECT_DOUBLE_EQ(c.dq_des[j], 0.0);
+    EXPECT_DOUBLE_EQ(c.kp[j], 20.0);
+    EXPECT_DOUBLE_EQ(c.kd[j], 0.5);
+    EXPECT_DOUBLE_EQ(c.tau_ff[j], 1.5);  // the feed-forward alone
+  }
+}
+
 TEST(DaemonControlCore, AStalePolicyDampsOnceItIsOlderThanTheLimit) {
   Rig rig;
   const std::int64_t t = standUp(rig);

@@ -105,6 +105,21 @@ TEST(LockstepClosedLoop, TrotsAtTheCommandedVelocity) {
   EXPECT_LT(w.tilt, 0.1);
 }
 
+TEST(LockstepClosedLoop, JointImpedanceModeTrotsToo) {
+  // control.mode joint_impedance: the drivers' PD around the policy's reference, plus u_ff.
+  Options o = options(12.0);
+  o.settings.push_back("control.mode=joint_impedance");
+  o.events.push_back(locomote(3.0, 0.5, 0.0));
+  const Result r = run(o);
+  const Window w = window(r, 6.0, 12.0, SafetyState::Locomote);
+  std::printf("joint impedance trot 0.5 m/s: forward %.3f lateral %.3f m/s, height > %.3f m\n",
+              w.vx, w.vy, w.z_min);
+  EXPECT_TRUE(w.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(w.vx - 0.5), 0.1);
+  EXPECT_LT(std::abs(w.vy), 0.05);
+  EXPECT_GT(w.z_min, 0.24);
+}
+
 TEST(LockstepClosedLoop, TurnsInPlace) {
   Options o = options(12.0);
   o.events.push_back(locomote(3.0, 0.0, 0.5));

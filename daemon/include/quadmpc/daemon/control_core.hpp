@@ -27,6 +27,12 @@
 namespace quadmpc::daemon {
 
 struct ControlCoreConfig {
+  // How the MPC's policy reaches the joints: as torque with the Riccati feedback applied here
+  // (τ = u_ff + K·δ, kp = kd = 0), or as joint impedance, where the drivers close a joint PD
+  // around the policy's reference (q_des, dq_des, kp, kd) with the feed-forward u_ff.
+  bool joint_impedance = false;
+  double impedance_kp = 20.0;  // N m/rad
+  double impedance_kd = 0.5;   // N m s/rad
   PolicyEvaluatorConfig evaluator;
   SafetyConfig safety;
   StateEstimatorConfig estimator;
@@ -78,6 +84,8 @@ class ControlCore {
   StateEstimator estimator_;
   PolicyEvaluator evaluator_;
   SafetyMachine safety_;
+  ControlCoreConfig config_;
+  Policy::Control torque_limit_;
   JointCommands commands_;
   const PolicyCommand* last_evaluation_ = nullptr;
   std::uint64_t ticks_ = 0;
