@@ -76,6 +76,13 @@ void BM_ContactDynamicsDerivatives(benchmark::State& state) {
     qd::computeContactDynamicsDerivatives(g_setup->model, d, q, v, tau, g_setup->contacts);
   });
 }
+// The solver's call: ∂/∂τ for the actuated (joint) columns only.
+void BM_ContactDynamicsDerivativesJointTorques(benchmark::State& state) {
+  runOver(state, [](qd::Data& d, auto& q, auto& v, auto& tau) {
+    qd::computeContactDynamicsDerivatives(g_setup->model, d, q, v, tau, g_setup->contacts,
+                                          g_setup->model.jointVelocityOffset());
+  });
+}
 
 BENCHMARK(BM_ForwardKinematicsWithFrames);
 BENCHMARK(BM_CrbaWithFactorization);
@@ -85,6 +92,7 @@ BENCHMARK(BM_RneaDerivatives);
 BENCHMARK(BM_AbaDerivatives);
 BENCHMARK(BM_ContactDynamics);
 BENCHMARK(BM_ContactDynamicsDerivatives);
+BENCHMARK(BM_ContactDynamicsDerivativesJointTorques);
 
 std::vector<std::string> splitCommas(const std::string& s) {
   std::vector<std::string> out;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "contact_system.hpp"
+#include "dense_rows.hpp"
 #include "quadmpc/dynamics/crba.hpp"
 #include "world_passes.hpp"
 
@@ -16,6 +17,31 @@ void ContactSet::add(int frame_id, const Vector3& reference) {
 }
 
 namespace detail {
+namespace {
+
+// J·M⁻¹·Jᵀ from M⁻¹·Jᵀ, with each contact row of J over its foot's path only. The matrix is
+// symmetric, so its row r, J_r·(M⁻¹·Jᵀ), is written as its (contiguous) column r.
+QUADMPC_SIMD_CLONES
+void delassusFromPaths(const Model& model, Data& data, const ContactSet& contacts) {
+  const int nr = contacts.rows();
+  data.JMinvJt.resize(nr, nr);
+  data.JMinvJt.setZero();
+  const int* parent = model.dof_parent.data();
+  const Eigen::Index jld = data.Jc.outerStride(), mld = data.MinvJcT.outerStride();
+  for (int c = 0; c < contacts.count; ++c) {
+    const int last = model.lastDofOnPath(model.frames[contacts.contacts[c].frame].body);
+    for (int hi = last, lo; hi >= 0; hi = parent[lo]) {
+      lo = runStart(parent, hi);
+      for (int r = 3 * c; r < 3 * c + 3; ++r) {
+        const RowRun path{data.MinvJcT.data() + lo * mld, mld, data.Jc.data() + lo * jld + r, jld,
+                          hi - lo + 1};
+        combineRows<true>(data.JMinvJt.data() + r * data.JMinvJt.outerStride(), path, nr);
+      }
+    }
+  }
+}
+
+}  // namespace
 
 void prepareContactSystem(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q,
                           const Eigen::Ref<const VectorX>& v, const ContactSet& contacts,
@@ -50,8 +76,7 @@ void prepareContactSystem(const Model& model, Data& data, const Eigen::Ref<const
   auto MinvJt = data.MinvJcT.leftCols(nr);
   MinvJt = data.Jc.topRows(nr).transpose();
   solveMassMatrixRows(model, data, MinvJt);
-  data.JMinvJt.resize(nr, nr);
-  data.JMinvJt.noalias() = data.Jc.topRows(nr).lazyProduct(MinvJt);
+  delassusFromPaths(model, data, contacts);
   data.JMinvJt.diagonal().array() += contacts.damping;
   data.contact_solve_ok = true;
   if (nr > 0) {

@@ -16,14 +16,24 @@ const MatrixX& crba(const Model& model, Data& data, const Eigen::Ref<const Vecto
   return data.M;
 }
 
+QUADMPC_SIMD_CLONES
 void factorizeMassMatrix(const Model& model, Data& data) {
+  // The elimination runs on the upper triangle, down its contiguous columns: eliminating dof k
+  // updates each column i ≺ k by a multiple of column k along i's path. Column k is final once
+  // k is reached, so the upper triangle ends holding D_k·L(k, i) (and D on the diagonal), which
+  // the row solves read; L itself goes to the lower triangle.
   MatrixX& H = data.Mfactor;
   H = data.M;
-  const auto& parent = model.dof_parent;
+  const int* parent = model.dof_parent.data();
+  double* h = H.data();
+  const Eigen::Index ld = H.outerStride();
   for (int k = model.nv - 1; k >= 0; --k) {
+    const double* col_k = h + k * ld;
+    const double inv_d = 1.0 / col_k[k];
     for (int i = parent[k]; i >= 0; i = parent[i]) {
-      const double a = H(k, i) / H(k, k);
-      for (int j = i; j >= 0; j = parent[j]) H(i, j) -= a * H(k, j);
+      const double a = col_k[i] * inv_d;  // L(k, i)
+      double* col_i = h + i * ld;
+      for (int j = i; j >= 0; j = parent[j]) col_i[j] -= a * col_k[j];
       H(k, i) = a;
     }
   }
@@ -55,20 +65,28 @@ void solveMassMatrix(const Model& model, const Data& data, Eigen::Ref<MatrixX> x
 
 QUADMPC_SIMD_CLONES
 void solveMassMatrixRows(const Model& model, const Data& data, Eigen::Ref<RowMatrixX> x) {
+  // Each row is finished in one sweep (dense_rows.hpp). For Lᵀ, the rows coupled to dof i are
+  // its descendants, the contiguous range after it, with the coefficients D_c·L(c, i) that the
+  // factorization leaves in row i of the upper triangle; the rows then hold D⁻¹·L⁻ᵀ·x. For L,
+  // they are its ancestors, a few contiguous runs along the dof_parent walk.
   const MatrixX& H = data.Mfactor;
   const int* parent = model.dof_parent.data();
+  const int* subtree_end = data.dof_subtree_end.data();
   const int n = model.nv;
   const Eigen::Index k = x.cols(), ld = x.outerStride();
+  const double* h = H.data();  // column-major: H(i, j) = h[j·hld + i]
+  const Eigen::Index hld = H.outerStride();
   double* rows = x.data();
-  for (int i = n - 1; i >= 0; --i) {  // Lᵀ·y = x
-    for (int j = parent[i]; j >= 0; j = parent[j]) {
-      detail::rowAxpy(rows + j * ld, rows + i * ld, -H(i, j), k);
-    }
+  for (int i = n - 1; i >= 0; --i) {  // Lᵀ·y = x, kept as D⁻¹·y
+    const detail::RowRun descendants{rows + (i + 1) * ld, ld, h + (i + 1) * hld + i, hld,
+                                     subtree_end[i] - i - 1};
+    detail::combineRows(rows + i * ld, descendants, k, 1.0 / h[i * hld + i]);
   }
-  for (int i = 0; i < n; ++i) detail::rowScale(rows + i * ld, 1.0 / H(i, i), k);
   for (int i = 0; i < n; ++i) {  // L·x = z
-    for (int j = parent[i]; j >= 0; j = parent[j]) {
-      detail::rowAxpy(rows + i * ld, rows + j * ld, -H(i, j), k);
+    for (int hi = parent[i], lo; hi >= 0; hi = parent[lo]) {
+      lo = detail::runStart(parent, hi);
+      const detail::RowRun ancestors{rows + lo * ld, ld, h + lo * hld + i, hld, hi - lo + 1};
+      detail::combineRows(rows + i * ld, ancestors, k);
     }
   }
 }

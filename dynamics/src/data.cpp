@@ -1,5 +1,7 @@
 #include "quadmpc/dynamics/data.hpp"
 
+#include <algorithm>
+
 namespace quadmpc::dynamics {
 
 Data::Data(const Model& model) {
@@ -21,6 +23,12 @@ Data::Data(const Model& model) {
   M = MatrixX::Zero(nv, nv);
   Minv = MatrixX::Zero(nv, nv);
   Mfactor = MatrixX::Zero(nv, nv);
+  dof_subtree_end.resize(nv);
+  for (int k = 0; k < nv; ++k) dof_subtree_end[k] = k + 1;
+  for (int k = nv - 1; k >= 0; --k) {
+    const int p = model.dof_parent[k];
+    if (p >= 0) dof_subtree_end[p] = std::max(dof_subtree_end[p], dof_subtree_end[k]);
+  }
   Ycrb.assign(nb, Matrix6::Zero());
   Ia.assign(nb, Matrix6::Zero());
   pa.assign(nb, Force::Zero());

@@ -1,9 +1,73 @@
 #include "world_passes.hpp"
 
 #include "joint.hpp"
+#include "simd_clones.hpp"
 
 namespace quadmpc::dynamics::detail {
+namespace {
 
+// a·bᵀ + b·aᵀ - 2·(a·b)·I, which is [a×]·[b×] + [b×]·[a×].
+QUADMPC_INLINE Matrix3 symmetricSkewProduct(const Vector3& a, const Vector3& b) {
+  Matrix3 out = a * b.transpose();
+  out += out.transpose().eval();
+  out.diagonal().array() -= 2.0 * a.dot(b);
+  return out;
+}
+
+// A body's world-frame inertia Y, its velocity-product wrench v ×* (Y·v) and, with derivative
+// terms, its Coriolis operator B = Y·[v×] - [v×*]·Y + [(Y·v)×̄], in 3x3 blocks. With the body's
+// mass m, world com c, rotational inertia Ī about the world origin and h = Y·v = (h_l, h_a),
+// h_l = m·(v_l - c × ω), the blocks of B are
+//   [ 0   2·[h_l×]                                   ]
+//   [ 0   m·([c×][v_l×] + [v_l×][c×]) + Ī·[ω×] - [ω×]·Ī + [h_a×] ],
+// where the left columns vanish: the parts of Y·[v×] and its transpose cancel against [h×̄];
+// and -[ω×]·Ī = (Ī·[ω×])ᵀ, Ī being symmetric. About a fifth of the work of the 6x6 product.
+QUADMPC_INLINE void worldInertiaTerms(const Inertia& inertia, const SE3& oMi, const Motion& v,
+                                      bool with_derivative_terms, Matrix6& Y, Force& bias,
+                                      Matrix6& B) {
+  const double m = inertia.mass;
+  const Vector3 c = oMi.act(inertia.com);
+  const Matrix3 Ic = oMi.R * inertia.inertia_com * oMi.R.transpose();
+  const Matrix3 mc = m * skew(c);
+  Matrix3 I_origin = Ic - m * (c * c.transpose());  // Ic - m·[c×]², as [c×]² = c·cᵀ - |c|²·I
+  I_origin.diagonal().array() += m * c.squaredNorm();
+  Y.topLeftCorner<3, 3>() = m * Matrix3::Identity();
+  Y.topRightCorner<3, 3>() = -mc;
+  Y.bottomLeftCorner<3, 3>() = mc;
+  Y.bottomRightCorner<3, 3>() = I_origin;
+  const Vector3 omega = v.tail<3>(), v_lin = v.head<3>();
+  Force h;
+  h.head<3>() = m * (v_lin - c.cross(omega));
+  h.tail<3>() = Ic * omega + c.cross(h.head<3>());
+  bias = crossForce(v, h);
+  if (!with_derivative_terms) return;
+  Matrix3 Iw;  // Ī·[ω×], column j = Ī·(ω × e_j)
+  Iw.col(0) = I_origin.col(1) * omega.z() - I_origin.col(2) * omega.y();
+  Iw.col(1) = I_origin.col(2) * omega.x() - I_origin.col(0) * omega.z();
+  Iw.col(2) = I_origin.col(0) * omega.y() - I_origin.col(1) * omega.x();
+  B.leftCols<3>().setZero();
+  B.topRightCorner<3, 3>() = 2.0 * skew(h.head<3>());
+  Matrix3 br = m * symmetricSkewProduct(c, v_lin) + skew(h.tail<3>());
+  br += Iw;
+  br += Iw.transpose();
+  B.bottomRightCorner<3, 3>() = br;
+}
+
+// out = m1 × m2 on raw [linear; angular] motions, one scalar at a time. The per-dof motions are
+// built this way rather than with Eigen's 3-vector cross products, whose temporaries go through
+// the stack in pieces and are read back whole: each such read waits for the stores to retire.
+QUADMPC_INLINE void crossMotionScalars(const double* m1, const double* m2, double* out) {
+  out[0] = m1[4] * m2[2] - m1[5] * m2[1] + m1[1] * m2[5] - m1[2] * m2[4];
+  out[1] = m1[5] * m2[0] - m1[3] * m2[2] + m1[2] * m2[3] - m1[0] * m2[5];
+  out[2] = m1[3] * m2[1] - m1[4] * m2[0] + m1[0] * m2[4] - m1[1] * m2[3];
+  out[3] = m1[4] * m2[5] - m1[5] * m2[4];
+  out[4] = m1[5] * m2[3] - m1[3] * m2[5];
+  out[5] = m1[3] * m2[4] - m1[4] * m2[3];
+}
+
+}  // namespace
+
+QUADMPC_SIMD_CLONES
 void kinematicsPass(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q,
                     const Eigen::Ref<const VectorX>& v, bool with_derivative_terms) {
   const int nb = model.nbodies();
@@ -20,29 +84,26 @@ void kinematicsPass(const Model& model, Data& data, const Eigen::Ref<const Vecto
     Motion ov = v_p;
     for (int k = b.idx_v; k < b.idx_v + b.nv; ++k) ov += data.J.col(k) * v[k];
     for (int k = b.idx_v; k < b.idx_v + b.nv; ++k) {
-      const Motion Jk = data.J.col(k);
-      data.dJ.col(k) = crossMotion(ov, Jk);
+      const double* Jk = data.J.col(k).data();
+      double dJ[6], dW[6];
+      crossMotionScalars(ov.data(), Jk, dJ);
+      for (int r = 0; r < 6; ++r) data.dJ(r, k) = dJ[r];
       if (with_derivative_terms) {
-        data.dW.col(k) = crossMotion(Jk, v_p);
-        data.dC.col(k) = Motion(data.dJ.col(k)) - Motion(data.dW.col(k));
+        crossMotionScalars(Jk, v_p.data(), dW);
+        for (int r = 0; r < 6; ++r) {
+          data.dW(r, k) = dW[r];
+          data.dC(r, k) = dJ[r] - dW[r];
+        }
       }
     }
     data.ov[i] = ov;
-    const Matrix6 oY = b.inertia.transformed(data.oMi[i]).matrix();
-    const Force h = oY * ov;
-    data.oY[i] = oY;
-    data.obias[i] = crossForce(ov, h);
-    data.Ycrb[i] = oY;
-    if (with_derivative_terms) {
-      // B = Y·[v×] - [v×*]·Y + [h×̄], and [v×*] = -[v×]ᵀ with Y symmetric makes the middle
-      // term the transpose of the first: one 6x6 product instead of two.
-      Matrix6 YX;
-      YX.noalias() = oY * motionCrossMatrix(ov);
-      data.oBcrb[i] = YX + YX.transpose() + forceCrossBarMatrix(h);
-    }
+    worldInertiaTerms(b.inertia, data.oMi[i], ov, with_derivative_terms, data.oY[i], data.obias[i],
+                      data.oBcrb[i]);
+    data.Ycrb[i] = data.oY[i];
   }
 }
 
+QUADMPC_SIMD_CLONES
 void accelerationPass(const Model& model, Data& data, const Eigen::Ref<const VectorX>& v,
                       const Eigen::Ref<const VectorX>& a, const std::vector<Force>* fext,
                       bool with_derivative_terms, bool with_gravity) {
@@ -54,9 +115,11 @@ void accelerationPass(const Model& model, Data& data, const Eigen::Ref<const Vec
     for (int k = b.idx_v; k < b.idx_v + b.nv; ++k) {
       oa += data.J.col(k) * a[k] + data.dJ.col(k) * v[k];
       if (with_derivative_terms) {
-        const Motion Jk = data.J.col(k);
         const Motion v_p = b.parent < 0 ? Motion::Zero() : data.ov[b.parent];
-        data.dU.col(k) = crossMotion(Jk, a_p) - crossMotion(Motion(data.dW.col(k)), v_p);
+        double ja[6], wv[6];
+        crossMotionScalars(data.J.col(k).data(), a_p.data(), ja);
+        crossMotionScalars(data.dW.col(k).data(), v_p.data(), wv);
+        for (int r = 0; r < 6; ++r) data.dU(r, k) = ja[r] - wv[r];
       }
     }
     data.oa_gf[i] = oa;
@@ -66,6 +129,7 @@ void accelerationPass(const Model& model, Data& data, const Eigen::Ref<const Vec
   }
 }
 
+QUADMPC_SIMD_CLONES
 void compositePass(const Model& model, Data& data, bool with_derivative_terms,
                    bool accumulate_forces, const Eigen::Ref<const VectorX>& a) {
   for (int i = model.nbodies() - 1; i >= 0; --i) {
@@ -73,7 +137,11 @@ void compositePass(const Model& model, Data& data, bool with_derivative_terms,
     for (int k = b.idx_v; k < b.idx_v + b.nv; ++k) {
       const Motion Jk = data.J.col(k);
       data.P.col(k).noalias() = data.Ycrb[i] * Jk;
-      if (with_derivative_terms) data.Q.col(k).noalias() = data.oBcrb[i].transpose() * Jk;
+      if (with_derivative_terms) {
+        // Bcrb's left columns are zero (worldInertiaTerms), so is the head of Bcrbᵀ·J_k.
+        data.Q.col(k).head<3>().setZero();
+        data.Q.col(k).tail<3>().noalias() = data.oBcrb[i].rightCols<3>().transpose() * Jk;
+      }
       if (accumulate_forces) data.tau[k] = Jk.dot(data.of[i]) + model.armature[k] * a[k];
       // The path walk writes the upper triangle's ancestor entries; entries between branches
       // are never written and stay at the zero Data was built with.
@@ -92,6 +160,7 @@ void compositePass(const Model& model, Data& data, bool with_derivative_terms,
 
 // Needs, per body, the composites at the body's own subtree: compositePass leaves Ycrb and
 // oBcrb of body i holding exactly its subtree sum, since accumulation only adds into parents.
+QUADMPC_SIMD_CLONES
 void derivativePass(const Model& model, Data& data, const Eigen::Ref<const VectorX>& a) {
   const int nv = model.nv;
   RowMatrixX& D = data.dtau_dx;  // [∂τ/∂q | ∂τ/∂v]
@@ -103,30 +172,37 @@ void derivativePass(const Model& model, Data& data, const Eigen::Ref<const Vecto
     for (int k = b.idx_v; k < b.idx_v + b.nv; ++k) {
       data.tau[k] = Motion(data.J.col(k)).dot(F) + model.armature[k] * a[k];
     }
+    // Bcrb's left columns are zero (worldInertiaTerms): it reads only the angular part of a
+    // motion, and Q = Bcrbᵀ·J only has an angular part.
+    const auto Bang = Bcrb.rightCols<3>();
     for (int m = b.idx_v; m < b.idx_v + b.nv; ++m) {
-      const Motion Jm = data.J.col(m);
-      const Motion w = data.dW.col(m), u = data.dU.col(m), c = data.dC.col(m);
+      // In place, not copied: see the ancestor loop below.
+      const auto Jm = data.J.col(m), w = data.dW.col(m), u = data.dU.col(m), c = data.dC.col(m);
       // Rows of this body's own dofs against column m (m ≼ k within the joint).
       for (int k = b.idx_v; k < b.idx_v + b.nv; ++k) {
-        const Force Pk = data.P.col(k), Qk = data.Q.col(k);
-        D(k, m) = -Pk.dot(u) + Qk.dot(w);
-        D(k, nv + m) = -Qk.dot(Jm) + Pk.dot(c);
+        const auto Pk = data.P.col(k);
+        const auto Qk = data.Q.col(k).tail<3>();
+        D(k, m) = -Pk.dot(u) + Qk.dot(w.tail<3>());
+        D(k, nv + m) = -Qk.dot(Jm.tail<3>()) + Pk.dot(c);
       }
       Force phi_q = crossForce(Jm, F);
       phi_q.noalias() -= Ycrb * u;
-      phi_q.noalias() += Bcrb * w;
+      phi_q.noalias() += Bang * w.tail<3>();
       Force phi_v;
       phi_v.noalias() = Ycrb * c;
-      phi_v.noalias() -= Bcrb * Jm;
-      const Force Pm = data.P.col(m), Qm = data.Q.col(m);
+      phi_v.noalias() -= Bang * Jm.tail<3>();
+      const auto Pm = data.P.col(m);
+      const auto Qm = data.Q.col(m).tail<3>();
       for (int j = model.dof_parent[b.idx_v]; j >= 0; j = model.dof_parent[j]) {
-        const Motion Jj = data.J.col(j);
+        // Read in place: a stack copy read back as its angular half straddles the copy's stores,
+        // which defeats store forwarding.
+        const auto Jj = data.J.col(j);
         // Row j, a strict ancestor, against column m.
         D(j, m) = Jj.dot(phi_q);
         D(j, nv + m) = Jj.dot(phi_v);
         // Row m against column j, with j's own motions.
-        D(m, j) = -Pm.dot(data.dU.col(j)) + Qm.dot(data.dW.col(j));
-        D(m, nv + j) = -Qm.dot(Jj) + Pm.dot(data.dC.col(j));
+        D(m, j) = -Pm.dot(data.dU.col(j)) + Qm.dot(data.dW.col(j).tail<3>());
+        D(m, nv + j) = -Qm.dot(Jj.tail<3>()) + Pm.dot(data.dC.col(j));
       }
     }
     if (b.parent >= 0) data.of[b.parent] += F;

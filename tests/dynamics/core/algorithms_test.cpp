@@ -81,6 +81,50 @@ TEST_P(AlgorithmsOnRobots, LtdlFactorizationSolvesAndInverts) {
   EXPECT_LT(relativeError(M * X, B), 1e-11);
 }
 
+// The row-major solve is built from register-blocked sweeps of 16, 12, 8 and 4 columns plus a
+// scalar tail: every width from 1 to 40 takes another mix of them. The reference is a dense
+// solve that knows nothing of the tree.
+TEST_P(AlgorithmsOnRobots, RowSolvesMatchADenseSolveAtEveryWidth) {
+  qd::Data data(model);
+  std::mt19937 rng(14);
+  model.armature.tail(model.nj()).setConstant(0.02);
+  const qd::MatrixX M = qd::crba(model, data, qd::randomConfiguration(model, rng));
+  qd::factorizeMassMatrix(model, data);
+  const Eigen::LDLT<qd::MatrixX> dense(M);
+  for (int width = 1; width <= 40; ++width) {
+    const qd::RowMatrixX B = qd::RowMatrixX::Random(model.nv, width);
+    qd::RowMatrixX X = B;
+    qd::solveMassMatrixRows(model, data, X);
+    EXPECT_LT(relativeError(qd::MatrixX(X), qd::MatrixX(dense.solve(qd::MatrixX(B)))), 1e-11)
+        << "width " << width;
+  }
+}
+
+// Mfactor: L (unit, strict lower triangle) and D (diagonal) with M = Lᵀ·D·L, non-zero only
+// between ancestors, and D_k·L(k, i) mirrored into the upper triangle for the row solves.
+TEST_P(AlgorithmsOnRobots, LtdlFactorHoldsLAndDAndTheScaledMirror) {
+  qd::Data data(model);
+  std::mt19937 rng(15);
+  const qd::MatrixX M = qd::crba(model, data, qd::randomConfiguration(model, rng));
+  qd::factorizeMassMatrix(model, data);
+  const qd::MatrixX& H = data.Mfactor;
+  qd::MatrixX L = H.triangularView<Eigen::StrictlyLower>();
+  L.diagonal().setOnes();
+  const qd::MatrixX D = H.diagonal().asDiagonal();
+  EXPECT_LT(relativeError(qd::MatrixX(L.transpose() * D * L), M), 1e-12);
+  for (int k = 0; k < model.nv; ++k) {
+    for (int i = 0; i < k; ++i) {
+      bool ancestor = false;
+      for (int j = model.dof_parent[k]; j >= 0; j = model.dof_parent[j]) ancestor |= j == i;
+      if (ancestor) {
+        EXPECT_NEAR(H(i, k), H(k, k) * H(k, i), 1e-12 * std::abs(H(k, k))) << i << ", " << k;
+      } else {
+        EXPECT_EQ(H(k, i), 0.0) << k << ", " << i;
+      }
+    }
+  }
+}
+
 TEST_P(AlgorithmsOnRobots, ArmatureAddsToTheDiagonalEverywhere) {
   qd::Model with = model;
   std::mt19937 rng(14);

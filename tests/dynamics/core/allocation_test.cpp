@@ -44,6 +44,7 @@ TEST(DynamicsAllocation, NoAlgorithmAllocatesAfterDataIsBuilt) {
   qd::computeRNEADerivatives(model, data, q, v, tau);
   qd::computeABADerivatives(model, data, q, v, tau);
   qd::computeContactDynamicsDerivatives(model, data, q, v, tau, set);
+  qd::computeContactDynamicsDerivatives(model, data, q, v, tau, set, 6);
   set.frame = qd::ReferenceFrame::Local;
   qd::computeContactDynamicsDerivatives(model, data, q, v, tau, set);
   qd::computeImpulseDynamicsDerivatives(model, data, q, v, set, 0.1);

@@ -1,6 +1,8 @@
 // Analytic derivatives against central finite differences on the manifold.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "robots.hpp"
 
 namespace qd = quadmpc::dynamics;
@@ -107,6 +109,28 @@ TEST_P(DerivativesOnRobots, AbaDerivativesMatchFiniteDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, DerivativesOnRobots, ::testing::Values("q12", "arm7"));
 
+// The world passes build each body's Coriolis operator B(Y, v) = Y·[v×] - [v×*]·Y + [(Y·v)×̄]
+// in closed form (its left columns vanish) and sum it over subtrees: against the definition,
+// from the body inertias and velocities the same call leaves behind.
+TEST_P(DerivativesOnRobots, CoriolisOperatorsMatchTheirDefinition) {
+  qd::Data data(model);
+  std::mt19937 rng(48);
+  const qd::VectorX q = qd::randomConfiguration(model, rng);
+  const qd::VectorX v = randomVector(model.nv, rng, 2.0);
+  const qd::VectorX a = randomVector(model.nv, rng, 2.0);
+  qd::computeRNEADerivatives(model, data, q, v, a);
+  std::vector<qd::Matrix6> expected(model.nbodies(), qd::Matrix6::Zero());
+  for (int i = model.nbodies() - 1; i >= 0; --i) {
+    const qd::Matrix6& Y = data.oY[i];
+    const qd::Matrix6 YX = Y * qd::motionCrossMatrix(data.ov[i]);
+    expected[i] += YX - qd::forceCrossMatrix(data.ov[i]) * Y +
+                   qd::forceCrossBarMatrix(qd::Force(Y * data.ov[i]));
+    EXPECT_LT(relativeError(data.oBcrb[i], expected[i]), 1e-12) << model.bodies[i].name;
+    const int parent = model.bodies[i].parent;
+    if (parent >= 0) expected[parent] += expected[i];
+  }
+}
+
 struct ContactCase {
   qd::ReferenceFrame frame;
   double kp, kd;
@@ -165,6 +189,53 @@ TEST_P(ContactDerivatives, MatchFiniteDifferences) {
   EXPECT_LT(
       relativeError(qd::MatrixX(data.dlambda_dtau.topRows(nr)), qd::MatrixX(ft.bottomRows(nr))),
       kTolerance);
+}
+
+// The branch-sparse KKT solve (Schur complement on the contact rows, J applied along the feet's
+// paths, LTDL row solves) against a dense LU of [M Jᵀ; J 0] on the same right-hand sides, which
+// the call leaves in data.dtau_dx (∂ of RNEA - Jᵀλ) and data.dgamma_dx (∂ of J·a + γ).
+TEST_P(ContactDerivatives, SolveTheKktSystemAsADenseFactorizationDoes) {
+  const ContactCase cc = GetParam();
+  qd::Model model = quadmpc::test::loadQ12();
+  model.armature.tail(model.nj()).setConstant(0.01);
+  qd::Data data(model);
+  std::mt19937 rng(47);
+  const qd::VectorX q = qd::randomConfiguration(model, rng);
+  const qd::VectorX v = randomVector(model.nv, rng, 1.5);
+  const qd::VectorX tau = randomVector(model.nv, rng, 10.0);
+  qd::ContactSet set;
+  set.frame = cc.frame;
+  set.kp = cc.kp;
+  set.kd = cc.kd;
+  const char* feet[] = {"RL_foot", "FR_foot", "FL_foot", "RR_foot"};
+  for (int c = 0; c < cc.feet; ++c) set.add(model.frameId(feet[c]), randomVector(3, rng, 0.3));
+  for (const int first_tau_column : {0, 6}) {
+    qd::computeContactDynamicsDerivatives(model, data, q, v, tau, set, first_tau_column);
+    const int nv = model.nv, nr = set.rows(), nt = nv - first_tau_column;
+    qd::MatrixX K = qd::MatrixX::Zero(nv + nr, nv + nr);
+    K.topLeftCorner(nv, nv) = data.M;
+    K.topRightCorner(nv, nr) = data.Jc.topRows(nr).transpose();
+    K.bottomLeftCorner(nr, nv) = data.Jc.topRows(nr);
+    const Eigen::PartialPivLU<qd::MatrixX> lu(K);
+    // x: [∂a; -∂λ] = -K⁻¹·[∂(RNEA - Jᵀλ); ∂(J·a + γ)].
+    qd::MatrixX rhs(nv + nr, 2 * nv);
+    rhs << data.dtau_dx, data.dgamma_dx.topRows(nr);
+    const qd::MatrixX sol = lu.solve(-rhs);
+    EXPECT_LT(relativeError(qd::MatrixX(data.ddq_dx), qd::MatrixX(sol.topRows(nv))), 1e-10);
+    EXPECT_LT(
+        relativeError(qd::MatrixX(data.dlambda_dx.topRows(nr)), qd::MatrixX(-sol.bottomRows(nr))),
+        1e-10);
+    // τ: [∂a; -∂λ] = K⁻¹·[I; 0], for the columns asked for.
+    qd::MatrixX rhs_tau = qd::MatrixX::Zero(nv + nr, nt);
+    rhs_tau.block(first_tau_column, 0, nt, nt).setIdentity();
+    const qd::MatrixX sol_tau = lu.solve(rhs_tau);
+    EXPECT_LT(
+        relativeError(qd::MatrixX(data.ddq_dtau.rightCols(nt)), qd::MatrixX(sol_tau.topRows(nv))),
+        1e-10);
+    EXPECT_LT(relativeError(qd::MatrixX(data.dlambda_dtau.topRightCorner(nr, nt)),
+                            qd::MatrixX(-sol_tau.bottomRows(nr))),
+              1e-10);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

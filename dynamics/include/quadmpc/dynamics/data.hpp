@@ -45,8 +45,13 @@ struct Data {
   MatrixX Minv;
 
   // Featherstone's LTDL factor of M (M = Lᵀ D L): L unit lower triangular in the strict lower
-  // triangle, D on the diagonal. Only ancestor entries are non-zero.
+  // triangle, D on the diagonal. Only ancestor entries are non-zero. The strict upper triangle
+  // holds D·L transposed (Mfactor(i, k) = D_k·L(k, i) for i an ancestor of k), for the row
+  // solves; other upper entries are stale.
   MatrixX Mfactor;
+  // Per dof: one past its last descendant. Depth-first order makes every dof's descendants the
+  // contiguous range after it, which the row solves walk for Lᵀ (from the model, fixed).
+  std::vector<int> dof_subtree_end;
 
   // CRBA: composite inertia of each subtree, in its body frame.
   std::vector<Matrix6> Ycrb;
@@ -63,10 +68,11 @@ struct Data {
   std::vector<Motion> ov;      // spatial velocity
   std::vector<Motion> oa_gf;   // spatial acceleration minus gravity
   std::vector<Force> of;       // subtree sums of the body wrenches (minus external forces)
-  std::vector<Matrix6> oBcrb;  // subtree sums of the bodies' Coriolis operators B(Y, v)
+  std::vector<Matrix6> oBcrb;  // subtree sums of the bodies' Coriolis operators B(Y, v), whose
+                               // left three columns are zero
   Matrix6X dJ;                 // time derivative of J
   Matrix6X P;                  // per dof k: Ycrb·J_k (the composite momentum of its subtree)
-  Matrix6X Q;                  // per dof k: Bcrbᵀ·J_k
+  Matrix6X Q;                  // per dof k: Bcrbᵀ·J_k (zero linear part)
   Matrix6X dW, dU, dC;  // per dof m: J_m × v_p, J_m × a_p - (J_m × v_p) × v_p, J̇_m - J_m × v_p
   // Derivatives, row-major so that the branch-sparse solves update contiguous rows, with the
   // q and v parts side by side ([∂/∂q | ∂/∂v], nv + nv columns) so one solve serves both.

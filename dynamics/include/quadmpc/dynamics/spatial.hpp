@@ -166,11 +166,20 @@ struct Inertia {
   }
 };
 
-// Rotation about a unit axis by angle, without the Eigen::AngleAxis temporary dance.
+// Rotation about a unit axis by angle, without the Eigen::AngleAxis temporary dance: Rodrigues'
+// c·I + s·[a×] + (1 - c)·a·aᵀ (for a unit axis [a×]² = a·aᵀ - I, which saves the 3x3 product).
 inline Matrix3 axisRotation(const Vector3& axis, double angle) {
   const double s = std::sin(angle), c = std::cos(angle);
-  const Matrix3 k = skew(axis);
-  return Matrix3::Identity() + s * k + (1.0 - c) * k * k;
+  Matrix3 r = (1.0 - c) * (axis * axis.transpose());
+  r.diagonal().array() += c;
+  const Vector3 sa = s * axis;
+  r(0, 1) -= sa.z();
+  r(0, 2) += sa.y();
+  r(1, 0) += sa.z();
+  r(1, 2) -= sa.x();
+  r(2, 0) -= sa.y();
+  r(2, 1) += sa.x();
+  return r;
 }
 
 }  // namespace quadmpc::dynamics
