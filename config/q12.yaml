@@ -181,7 +181,7 @@ control:
 imu:
   source: dds           # sensor_msgs/Imu over DDS (the only source so far)
   topic: rt/imu
-  timeout_s: 0.05       # no sample for this long is logged as an IMU dropout
+  timeout_s: 0.05       # no sample for this long: logged, and DAMPING (IMU timeout) while the MPC drives
 
 # The safety machine (daemon/README.md, "Safety state machine").
 safety:
@@ -238,9 +238,13 @@ gaits:
 # Scheduling. priority: SCHED_FIFO 1..99 (0: normal); cpu: pin to this CPU (-1: any). Where the
 # process may not use them (no CAP_SYS_NICE / RLIMIT_RTPRIO) it says so in the log and goes on.
 threads:
+  # The real-time pair shares CPU 1: the control thread preempts the solver for its ~50 us a
+  # millisecond, and the solver (100 Hz, ~5 ms a solve) leaves the rest of the core idle. The
+  # I/O thread carries the IMU, so it runs real-time too, on CPU 0 away from the solver:
+  # starved by other work it once delayed IMU samples for ~1 s.
   control: { priority: 80, cpu: 1 }
-  io: { priority: 0, cpu: 0 }
-  solver: { priority: 60, cpu: 0 }
+  io: { priority: 40, cpu: 0 }
+  solver: { priority: 60, cpu: 1 }
   lock_memory: true           # mlockall(MCL_CURRENT | MCL_FUTURE)
 
 # Telemetry published by the I/O thread.

@@ -63,7 +63,7 @@ control:
 imu:
   source: dds           # only dds so far: sensor_msgs/Imu (best effort), as ROS 2 drivers send
   topic: rt/imu         # DDS topic name (ROS 2 /imu)
-  timeout_s: 0.05       # 0.001..10; a gap this long is logged once as an IMU dropout
+  timeout_s: 0.05       # 0.001..10; a gap this long is logged, and damps (IMU timeout) while the MPC drives
 
 safety:
   motor_timeout_s: 0.005      # 0.001..1; a motor without feedback this long: DAMPING
@@ -113,8 +113,8 @@ gaits:                        # defaults when a command leaves them open; within
 
 threads:                      # priority: SCHED_FIFO 1..99, 0 = normal; cpu: -1 = any
   control: {priority: 80, cpu: 1}  # the 1 kHz loop; the log says when it cannot get these
-  io: {priority: 0, cpu: 0}        # DDS, logging, watchdog
-  solver: {priority: 60, cpu: 0}   # the MPC (not wired yet)
+  io: {priority: 40, cpu: 0}       # DDS (the IMU arrives here), logging, watchdog
+  solver: {priority: 60, cpu: 1}   # the MPC at solver.rate_hz; shares a core with control
   lock_memory: true           # mlockall(MCL_CURRENT | MCL_FUTURE); logged when refused
 
 telemetry:

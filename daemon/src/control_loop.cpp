@@ -158,7 +158,10 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
     ms.rotor_temperature = fb.joint.rotor_temperature_c;
     ms.last_reply_ns = fb.timestamp_ns;
   }
-  if (const ImuMail* imu = shared_.imu.read()) in.imu = imu->sample;
+  if (const ImuMail* imu = shared_.imu.read()) {
+    in.imu = imu->sample;
+    in.imu_silent_ns = std::max<std::int64_t>(0, now_ns - imu->stamp_ns);
+  }
   in.request = SafetyRequest::None;
   in.estop = shutting_down;
   if (const dds::CommandSnapshot* c = shared_.commands.read()) {

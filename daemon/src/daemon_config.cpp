@@ -580,6 +580,7 @@ ControlCoreConfig makeControlCoreConfig(const DaemonConfig& c, const dynamics::M
   cc.evaluator.max_policy_age_ns = static_cast<std::int64_t>(c.safety.max_policy_age_s * 1e9);
   auto& s = cc.safety;
   s.motor_timeout_ns = static_cast<std::int64_t>(c.safety.motor_timeout_s * 1e9);
+  s.imu_timeout_ns = static_cast<std::int64_t>(c.imu.timeout_s * 1e9);
   s.max_temperature_c = c.safety.max_temperature_c;
   s.joint_limit_margin = c.safety.joint_limit_margin;
   s.max_tilt_rad = c.safety.max_tilt_rad;

@@ -20,8 +20,8 @@
 namespace quadmpc::daemon {
 namespace {
 
-constexpr std::uint32_t kFaultEstop = 1, kFaultMotor = 2, kFaultSolver = 8, kFaultJointLimit = 64,
-                        kFaultOverTemperature = 128;
+constexpr std::uint32_t kFaultEstop = 1, kFaultMotor = 2, kFaultSolver = 8, kFaultImu = 16,
+                        kFaultJointLimit = 64, kFaultOverTemperature = 128;
 
 std::uint32_t faultBit(TransitionReason r) {
   switch (r) {
@@ -38,6 +38,8 @@ std::uint32_t faultBit(TransitionReason r) {
     case TransitionReason::StalePolicy:
     case TransitionReason::SolverFailure:
       return kFaultSolver;
+    case TransitionReason::ImuTimeout:
+      return kFaultImu;
     default:
       return 0;
   }

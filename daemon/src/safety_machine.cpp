@@ -55,6 +55,8 @@ const char* toString(TransitionReason reason) {
       return "stale policy";
     case TransitionReason::SolverFailure:
       return "solver failure";
+    case TransitionReason::ImuTimeout:
+      return "IMU timeout";
   }
   return "?";
 }
@@ -134,6 +136,12 @@ bool SafetyMachine::findFault(const SafetyInputs& in, bool mpc_active, Fault& fa
   if (in.solver_failure) {
     fault = {TransitionReason::SolverFailure, -1};
     std::snprintf(text, text_size, "solver NaN or divergence");
+    return true;
+  }
+  if (mpc_active && in.imu_silent_ns > config_.imu_timeout_ns) {
+    fault = {TransitionReason::ImuTimeout, -1};
+    std::snprintf(text, text_size, "no IMU sample for %d ms",
+                  static_cast<int>(in.imu_silent_ns / 1'000'000));
     return true;
   }
   // A stale policy only matters while the policy drives the motors.

@@ -5,8 +5,8 @@
 //
 // Timing is never asserted tightly: this runs on a loaded 2-core VM where the simulator itself
 // falls behind by tens of milliseconds and the whole VM stalls for up to a few hundred now and
-// then, so the daemon runs with a 0.2 s motor timeout and a 0.5 s policy age limit (--set), and
-// every wait has a generous deadline. The 5 ms motor-timeout reaction is checked on simulated
+// then, so the daemon runs with a 0.2 s motor timeout and 0.5 s policy and IMU age limits (--set),
+// and every wait has a generous deadline. The 5 ms motor-timeout reaction is checked on simulated
 // time by tests/lockstep. The tests run one at a time (RUN_SERIAL): two closed loops at once
 // would share two cores.
 #include <fcntl.h>
@@ -124,6 +124,8 @@ class DaemonWithSim : public ::testing::Test {
                                      "safety.motor_timeout_s=0.2",
                                      "--set",
                                      "safety.max_policy_age_s=0.5",
+                                     "--set",
+                                     "imu.timeout_s=0.5",
                                      "--record",
                                      (dir_ / "telemetry").string()};
     argv.insert(argv.end(), buses_.begin(), buses_.end());

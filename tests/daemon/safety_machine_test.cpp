@@ -20,6 +20,7 @@ constexpr std::int64_t kMs = 1'000'000;
 SafetyConfig testConfig() {
   SafetyConfig c;
   c.motor_timeout_ns = 5 * kMs;
+  c.imu_timeout_ns = 50 * kMs;
   c.max_temperature_c = 80.0;
   c.joint_lower.fill(-1.0);
   c.joint_upper.fill(2.0);
@@ -194,6 +195,8 @@ std::vector<FaultCase> allFaults() {
        [](SafetyInputs& in) { in.solver_failure = true; }},
       {"stale", TransitionReason::StalePolicy, -1,
        [](SafetyInputs& in) { in.policy_stale = true; }},
+      {"imu", TransitionReason::ImuTimeout, -1,
+       [](SafetyInputs& in) { in.imu_silent_ns = 50 * kMs + 1; }},
   };
 }
 
@@ -211,9 +214,11 @@ TEST(DaemonSafetyMachine, EveryFaultDampsFromEveryActiveState) {
       SafetyInputs in = healthy(t + kMs, 0.5);
       f.inject(in);
       m.step(in);
-      // A stale policy only matters while the MPC drives (STAND, LOCOMOTE).
-      const bool expect_damping = f.reason != TransitionReason::StalePolicy ||
-                                  from == SafetyState::Stand || from == SafetyState::Locomote;
+      // A stale policy and a silent IMU only matter while the MPC drives (STAND, LOCOMOTE).
+      const bool mpc_only =
+          f.reason == TransitionReason::StalePolicy || f.reason == TransitionReason::ImuTimeout;
+      const bool expect_damping =
+          !mpc_only || from == SafetyState::Stand || from == SafetyState::Locomote;
       if (!expect_damping) {
         EXPECT_EQ(m.state(), from);
         EXPECT_TRUE(drain(m).empty());
@@ -284,7 +289,7 @@ TEST(DaemonSafetyMachine, FaultsInOffRefuseStandUpAndAreLogged) {
     in.request = SafetyRequest::StandUp;
     m.step(in);
     const auto log = drain(m);
-    if (f.reason == TransitionReason::StalePolicy) {
+    if (f.reason == TransitionReason::StalePolicy || f.reason == TransitionReason::ImuTimeout) {
       // Not watched outside the MPC states: standing up (joint PD) is allowed.
       EXPECT_EQ(m.state(), SafetyState::StandUp);
       continue;

@@ -47,7 +47,8 @@ struct ControlInputs {
   std::array<MotorHealth, kNumJoints> motors{};
   SafetyRequest request = SafetyRequest::None;
   bool estop = false;
-  bool solver_failure = false;  // reported by the solver thread (NaN, divergence)
+  bool solver_failure = false;     // reported by the solver thread (NaN, divergence)
+  std::int64_t imu_silent_ns = 0;  // since the newest IMU sample (0 before the first one)
   // Log replay (quadmpcd --replay) has no commanded torque: the motors' measured torques then
   // confirm the scheduled contacts instead.
   bool use_measured_tau = false;

@@ -37,6 +37,7 @@ enum class TransitionReason : std::uint8_t {
   Tilt,           // the estimated base tilt beyond its limit
   StalePolicy,    // the newest policy is older than the configured age
   SolverFailure,  // NaN or divergence in the solver or the evaluated command
+  ImuTimeout,     // the IMU stopped while the MPC drives (the estimate would go blind)
 };
 
 const char* toString(SafetyState state);
@@ -67,8 +68,11 @@ struct SafetyInputs {
   bool estop = false;
   std::array<MotorHealth, kNumJoints> motors{};
   std::array<double, kNumJoints> joint_position{};  // measured, rad
-  double tilt_rad = 0.0;        // angle between the base's z axis and the world's
-  bool policy_stale = false;    // from the evaluator (only watched while the MPC drives)
+  double tilt_rad = 0.0;      // angle between the base's z axis and the world's
+  bool policy_stale = false;  // from the evaluator (only watched while the MPC drives)
+  // The IMU has been silent for longer than its timeout (only watched while the MPC drives:
+  // the joint PD of standing up and sitting down does not need it).
+  std::int64_t imu_silent_ns = 0;
   bool solver_failure = false;  // NaN / divergence from the solver or the evaluator
   // False until a policy has arrived. STAND_UP then holds the standing pose under joint PD
   // instead of handing over to an MPC that does not exist (it may still sit down).
@@ -77,6 +81,7 @@ struct SafetyInputs {
 
 struct SafetyConfig {
   std::int64_t motor_timeout_ns = 5'000'000;
+  std::int64_t imu_timeout_ns = 50'000'000;
   double max_temperature_c = 80.0;
   std::array<double, kNumJoints> joint_lower{};  // rad
   std::array<double, kNumJoints> joint_upper{};
