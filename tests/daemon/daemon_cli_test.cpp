@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "child_process.hpp"
+#include "dds_test_domain.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -74,13 +75,14 @@ TEST(QuadmpcdCli, CheckAppliesBusOverridesAndSettings) {
 TEST(QuadmpcdCli, SaysWhenSchedulingIsNotAppliedAndStopsCleanlyOnSigterm) {
   // CPU 1000 does not exist, so pinning the control thread fails whatever the privileges.
   const int base = 45000 + static_cast<int>(::getpid() % 500) * 4;
-  std::vector<std::string> argv = {QUADMPCD_PROGRAM,
-                                   "--config",
-                                   quadmpc::test::source_path("config/q12.yaml"),
-                                   "--set",
-                                   "threads.control.cpu=1000",
-                                   "--set",
-                                   "telemetry.dds_domain=231"};
+  std::vector<std::string> argv = {
+      QUADMPCD_PROGRAM,
+      "--config",
+      quadmpc::test::source_path("config/q12.yaml"),
+      "--set",
+      "threads.control.cpu=1000",
+      "--set",
+      "telemetry.dds_domain=" + std::to_string(quadmpc::test::lockFreeDomain())};
   int port = base;
   for (const char* bus : {"FL", "FR", "RL", "RR"}) {
     argv.push_back("--bus");

@@ -33,6 +33,7 @@
 #include <Eigen/Geometry>
 
 #include "child_process.hpp"
+#include "dds_test_domain.hpp"
 #include "quadmpc/dds/conversions.hpp"
 #include "quadmpc/dds/messages.hpp"
 #include "quadmpc/dds/participant.hpp"
@@ -49,27 +50,6 @@ using namespace std::chrono_literals;
 namespace dds = quadmpc::dds;
 using quadmpc::test::Child;
 
-// A DDS domain in 231..250 that no other test process is using: each holds an advisory lock on
-// its domain's file for its lifetime, so tests run in parallel never hear each other's daemon.
-int lockFreeDomain() {
-  static int held_fd = -1;
-  for (int domain = 231; domain <= 250; ++domain) {
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              ("quadmpc-test-dds-domain-" + std::to_string(domain) + ".lock"))
-                                 .string();
-    const int fd = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-    if (fd < 0) continue;
-    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      if (held_fd >= 0) ::close(held_fd);
-      held_fd = fd;
-      return domain;
-    }
-    ::close(fd);
-  }
-  ADD_FAILURE() << "no free DDS test domain in 231..250";
-  return 231;
-}
-
 // One ground-truth sample, in the heading frame.
 struct TruthSample {
   double t = 0, z = 0, v_forward = 0, v_lateral = 0, yaw_rate = 0, tilt = 0;
@@ -79,7 +59,7 @@ class DaemonWithSim : public ::testing::Test {
  protected:
   void SetUp() override {
     static int instance = 0;
-    domain_ = lockFreeDomain();
+    domain_ = quadmpc::test::lockFreeDomain();
     ::setenv("ROS_DOMAIN_ID", std::to_string(domain_).c_str(), 1);
     // Four ports per test, from a range chosen by the process id, distinct per test in it.
     const int base = 46000 + static_cast<int>(::getpid() % 500) * 16 + 4 * (instance++ % 4);
