@@ -99,8 +99,9 @@ int main(int argc, char** argv) {
   std::vector<double> solve = r.solve_s;
   std::sort(solve.begin(), solve.end());
   if (!solve.empty())
-    std::printf("solves %d (failed %d), plan() median %.2f ms p90 %.2f ms\n", r.solves,
-                r.failed_solves, 1e3 * solve[solve.size() / 2], 1e3 * solve[solve.size() * 9 / 10]);
+    std::printf("solves %d (failed %d), plan() median %.2f ms p90 %.2f ms max %.2f ms\n", r.solves,
+                r.failed_solves, 1e3 * solve[solve.size() / 2], 1e3 * solve[solve.size() * 9 / 10],
+                1e3 * solve.back());
   {
     // Means over the second half of the run (settled).
     Eigen::Vector4d sum = Eigen::Vector4d::Zero();
