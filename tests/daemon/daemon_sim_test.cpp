@@ -5,7 +5,7 @@
 //
 // Timing is never asserted tightly: this runs on a loaded 2-core VM where the simulator itself
 // falls behind by tens of milliseconds and the whole VM stalls for up to a few hundred now and
-// then, so the daemon runs with a 0.2 s motor timeout and 0.5 s policy and IMU age limits (--set),
+// then, so the daemon runs with a 0.2 s motor timeout and 1 s policy and IMU age limits (--set),
 // and every wait has a generous deadline. The 5 ms motor-timeout reaction is checked on simulated
 // time by tests/lockstep. The tests run one at a time (RUN_SERIAL): two closed loops at once
 // would share two cores.
@@ -103,9 +103,9 @@ class DaemonWithSim : public ::testing::Test {
                                      "--set",
                                      "safety.motor_timeout_s=0.2",
                                      "--set",
-                                     "safety.max_policy_age_s=0.5",
+                                     "safety.max_policy_age_s=1.0",
                                      "--set",
-                                     "imu.timeout_s=0.5",
+                                     "imu.timeout_s=1.0",
                                      "--record",
                                      (dir_ / "telemetry").string()};
     argv.insert(argv.end(), buses_.begin(), buses_.end());
@@ -334,7 +334,7 @@ TEST_F(DaemonWithSim, EStopFromQuadmpcCtlDampsAtOnce) {
 // Trot, turn and push as real-time processes. This VM's host stops a vCPU for 50-250 ms now
 // and then (even the 1 kHz thread at SCHED_FIFO 80 sees it), which freezes the controller
 // while the simulated robot trots on and falls: these tests carry the extra label sim-gait,
-// and tools/test runs them only with QUADMPC_SIM_GAIT=1. tests/lockstep checks the same
+// and tools/test runs them only with QUADMPC_HOST_TIMING=1. tests/lockstep checks the same
 // behaviour with tight figures on simulated time, in every run.
 TEST_F(DaemonWithSim, TrotsAtHalfAMetrePerSecondFor20Seconds) {
   auto sim = startSim();
