@@ -15,17 +15,12 @@
 #include "quadmpc/can/can_bus.hpp"
 #include "quadmpc/can/motor_emulator.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/monotonic_clock.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 
 namespace {
 
 using namespace quadmpc;
-
-std::int64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 void BM_ControlLoopTickWithUdpBuses(benchmark::State& state) {
   const int base = 43000 + static_cast<int>(::getpid() % 1000) * 4;
@@ -59,10 +54,10 @@ void BM_ControlLoopTickWithUdpBuses(benchmark::State& state) {
   }
   const auto serve = [&] {
     for (std::size_t b = 0; b < endpoints.size(); ++b)
-      can::serve_motors(*endpoints[b], motors[b], truths[b], nowNs() * 1e-9);
+      can::serve_motors(*endpoints[b], motors[b], truths[b], daemon::monotonicNowNs() * 1e-9);
   };
   for (int i = 0; i < 50; ++i) {
-    loop.tick(nowNs(), 0, false);
+    loop.tick(daemon::monotonicNowNs(), 0, false);
     serve();
   }
   dds::CommandSnapshot stand;
@@ -70,7 +65,7 @@ void BM_ControlLoopTickWithUdpBuses(benchmark::State& state) {
   stand.sequence = 1;
   shared->commands.publish(stand);
   for (auto _ : state) {
-    loop.tick(nowNs(), 0, false);
+    loop.tick(daemon::monotonicNowNs(), 0, false);
     state.PauseTiming();
     serve();
     shared->telemetry.drain([](const daemon::TelemetryRecord&) {});
@@ -89,13 +84,10 @@ void BM_WakeUpLateness(benchmark::State& state) {
   lateness.reserve(5000);
   for (auto _ : state) {
     lateness.clear();
-    std::int64_t deadline = nowNs() + 1'000'000;
+    std::int64_t deadline = daemon::monotonicNowNs() + 1'000'000;
     for (int i = 0; i < 5000; ++i) {
-      timespec ts{};
-      ts.tv_sec = deadline / 1'000'000'000;
-      ts.tv_nsec = deadline % 1'000'000'000;
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
-      lateness.push_back(nowNs() - deadline);
+      daemon::sleepUntilNs(deadline);
+      lateness.push_back(daemon::monotonicNowNs() - deadline);
       deadline += 1'000'000;
     }
   }

@@ -24,7 +24,6 @@ ControlCore::ControlCore(const dynamics::Model& model, const ControlCoreConfig& 
       evaluator_(model, config.evaluator),
       safety_(config.safety),
       config_(config),
-      torque_limit_(config.evaluator.torque_limit),
       q_hat_(kNq),
       v_hat_(kNv) {}
 
@@ -81,12 +80,13 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
       break;
     case ActuatorMode::Mpc:
       if (config_.joint_impedance) {
+        const Policy::Control& limit = config_.evaluator.torque_limit;
         for (int j = 0; j < kNumJoints; ++j) {
           c.q_des[j] = eval.x_ref[7 + j];
           c.dq_des[j] = eval.x_ref[kNq + 6 + j];
           c.kp[j] = config_.impedance_kp;
           c.kd[j] = config_.impedance_kd;
-          c.tau_ff[j] = std::clamp(eval.u_ff[j], -torque_limit_[j], torque_limit_[j]);
+          c.tau_ff[j] = std::clamp(eval.u_ff[j], -limit[j], limit[j]);
         }
       } else {
         for (int j = 0; j < kNumJoints; ++j) c.tau_ff[j] = eval.u[j];

@@ -150,9 +150,9 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
 
   // Velocity command: zero unless locomoting, limited in rate.
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  if (gait != GaitType::Stand || scheduler_.gait() != GaitType::Stand) {
+  if (gait != GaitType::Stand) {
     const dds::Velocity v = command.velocity_at(t_ns);
-    if (gait != GaitType::Stand) target = {v.vx, v.vy, v.yaw_rate};
+    target = {v.vx, v.vy, v.yaw_rate};
   }
   const Eigen::Vector3d& vcmd = limiter_.step(target, elapsed);
 

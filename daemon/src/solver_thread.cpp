@@ -30,7 +30,6 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
   spdlog::info("solver thread: {} knots x {} s, {} iteration(s) per solve, {} thread(s)",
                config.solver.knots, config.solver.dt, config.solver.iterations,
                config.solver.threads);
-  shared.planner_ready.store(true);
 
   dds::CommandSnapshot command;
   bool active = false;
@@ -58,7 +57,6 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     active = true;
 
     SolveRecord r;
-    r.started_ns = monotonicNowNs();
     Policy& slot = shared.policy.handoff.writeSlot();
     const bool ok = planner->plan(*estimate, command, slot);
     const PlanStats& st = planner->stats();

@@ -16,6 +16,7 @@
 #include "quadmpc/can/can_bus.hpp"
 #include "quadmpc/can/motor_emulator.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/monotonic_clock.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 #include "test_paths.hpp"
 
@@ -23,12 +24,6 @@ namespace quadmpc::daemon {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::int64_t nowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 // The emulated robot: per bus, an endpoint and its three motors, joints held at `truth`.
 struct EmulatedMotors {
@@ -52,7 +47,7 @@ struct EmulatedMotors {
     }
   }
   void serve() {
-    const double t = nowNs() * 1e-9;
+    const double t = monotonicNowNs() * 1e-9;
     for (std::size_t b = 0; b < endpoints.size(); ++b)
       can::serve_motors(*endpoints[b], motors[b], truths[b], t);
   }
@@ -90,7 +85,7 @@ class ControlLoopTest : public ::testing::Test {
   // Ticks and serves the emulators for `n` rounds, ~1 ms apart.
   void run(int n) {
     for (int i = 0; i < n; ++i) {
-      loop_->tick(nowNs(), 0, false);
+      loop_->tick(monotonicNowNs(), 0, false);
       std::this_thread::sleep_for(300us);
       motors_->serve();
       std::this_thread::sleep_for(300us);
@@ -207,7 +202,7 @@ TEST_F(ControlLoopTest, TickDoesNotAllocate) {
   for (int i = 0; i < 300; ++i) {
     {
       test::AllocationScope scope;
-      loop_->tick(nowNs(), 0, false);
+      loop_->tick(monotonicNowNs(), 0, false);
       allocations += scope.allocations();
     }
     std::this_thread::sleep_for(300us);

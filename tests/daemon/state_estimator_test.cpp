@@ -13,6 +13,7 @@
 
 #include "alloc_counter.hpp"
 #include "quadmpc/daemon/swing_trajectory.hpp"
+#include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
 #include "quadmpc/dynamics/lie_group.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
@@ -477,6 +478,49 @@ TEST(DaemonStateEstimator, UpdateDoesNotAllocate) {
   est.reset(Vector3::Zero());
   EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_TRUE(est.basePosition().allFinite());
+}
+
+}  // namespace
+}  // namespace quadmpc::daemon
+
+namespace quadmpc::daemon {
+namespace {
+
+// Contact confirmation from the joint torques: the torques that hold a known ground force on
+// each foot (τ = −J_legᵀ·F, computed here from the model's Jacobian) give that force back, and a
+// scheduled stance foot whose leg pushes with less than the threshold does not count as stance.
+TEST(DaemonStateEstimator, JointTorquesConfirmScheduledContactsByFootForce) {
+  const dyn::Model& model = q12();
+  StateEstimatorConfig config;
+  config.contact_force_threshold = 15.0;
+  StateEstimator estimator(model, config);
+  JointVector q;
+  for (int leg = 0; leg < kNumFeet; ++leg) q.segment<3>(3 * leg) << 0.0, 0.9, -1.8;
+  Eigen::VectorXd q_full = dyn::neutral(model);
+  q_full.tail(kNumJoints) = q;
+  dyn::Data data(model);
+  dyn::computeJointJacobians(model, data, q_full);
+  dyn::Matrix3X J(3, model.nv);
+  // 30 N up on FL, FR, RR; only 5 N on RL (lifting off).
+  const double force_z[kNumFeet] = {30.0, 30.0, 5.0, 30.0};
+  JointVector tau = JointVector::Zero();
+  for (int f = 0; f < kNumFeet; ++f) {
+    const int id = model.frameId(config.foot_frames[f]);
+    dyn::updateFramePlacement(model, data, id);
+    dyn::getFrameTranslationJacobian(model, data, id, dyn::ReferenceFrame::LocalWorldAligned, J);
+    tau -= J.rightCols<kNumJoints>().transpose() * Vector3d(0.0, 0.0, force_z[f]);
+  }
+  ImuSample imu;
+  imu.accel = Vector3d(0.0, 0.0, kG);
+  estimator.update(imu, q, JointVector::Zero(), kAllFeet, tau);
+  for (int f = 0; f < kNumFeet; ++f) EXPECT_NEAR(estimator.footForceZ(f), force_z[f], 1e-9) << f;
+  EXPECT_EQ(estimator.contacts(), static_cast<ContactMask>(kAllFeet & ~(1U << 2)));
+  // Without torques the schedule is taken as it is.
+  estimator.update(imu, q, JointVector::Zero(), kAllFeet);
+  EXPECT_EQ(estimator.contacts(), kAllFeet);
+  // A foot the schedule puts in swing stays in swing, whatever its force.
+  estimator.update(imu, q, JointVector::Zero(), static_cast<ContactMask>(0b0111), tau);
+  EXPECT_EQ(estimator.contacts(), static_cast<ContactMask>(0b0011));
 }
 
 }  // namespace

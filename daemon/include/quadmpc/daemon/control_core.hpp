@@ -86,7 +86,6 @@ class ControlCore {
   PolicyEvaluator evaluator_;
   SafetyMachine safety_;
   ControlCoreConfig config_;
-  Policy::Control torque_limit_;
   JointCommands commands_;
   const PolicyCommand* last_evaluation_ = nullptr;
   std::uint64_t ticks_ = 0;

@@ -66,7 +66,6 @@ struct SharedState {
   TripleBuffer<dds::CommandSnapshot> solver_commands;  // I/O → solver
   EstimateMailbox estimates;                           // control → solver
   SolveRing solves;                                    // solver → I/O
-  std::atomic<bool> planner_ready{false};              // the solver thread built its problem
   TelemetryRing telemetry;
   TripleBuffer<ControlSnapshot> control_status;
   std::atomic<std::uint64_t> heartbeat{0};  // bumps every control tick

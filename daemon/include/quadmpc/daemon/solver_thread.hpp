@@ -14,9 +14,8 @@ struct SharedState;
 
 struct SolveRecord {
   std::uint64_t seq = 0;
-  std::int64_t t_ns = 0;        // the estimate's time (the policy's t0)
-  std::int64_t started_ns = 0;  // when the cycle started, CLOCK_MONOTONIC
-  std::int64_t solve_ns = 0;    // plan() wall time
+  std::int64_t t_ns = 0;      // the estimate's time (the policy's t0)
+  std::int64_t solve_ns = 0;  // plan() wall time
   double cost = 0.0;
   double gap_norm = 0.0;
   int iterations = 0;
