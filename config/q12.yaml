@@ -234,6 +234,8 @@ gaits:
   duty_factor: 0.6
   step_height: 0.08           # m
   body_height: 0.285          # m, base above the ground (the standing pose's 0.2848)
+  capture_gain: -1            # foothold capture-point gain k, s; negative: sqrt(h/g)
+  max_step: 0.2               # m, longest step from under the hip
 
 # Scheduling. priority: SCHED_FIFO 1..99 (0: normal); cpu: pin to this CPU (-1: any). Where the
 # process may not use them (no CAP_SYS_NICE / RLIMIT_RTPRIO) it says so in the log and goes on.

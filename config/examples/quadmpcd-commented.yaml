@@ -110,6 +110,8 @@ gaits:                        # defaults when a command leaves them open; within
   duty_factor: 0.6
   step_height: 0.08           # m
   body_height: 0.285          # m, base above the ground
+  capture_gain: -1            # foothold capture-point gain k, s; negative: sqrt(h/g)
+  max_step: 0.2               # m, longest step from under the hip
 
 threads:                      # priority: SCHED_FIFO 1..99, 0 = normal; cpu: -1 = any
   control: {priority: 80, cpu: 1}  # the 1 kHz loop; the log says when it cannot get these

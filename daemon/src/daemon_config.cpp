@@ -280,6 +280,8 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("duty_factor", g.duty_factor, c.commands.min_duty_factor, c.commands.max_duty_factor);
     s.number("step_height", g.step_height, c.commands.min_step_height, c.commands.max_step_height);
     s.number("body_height", g.body_height, c.commands.min_body_height, c.commands.max_body_height);
+    s.number("capture_gain", g.capture_gain, -1.0, 1.0);
+    s.number("max_step", g.max_step, 0.01, 0.5);
     s.rejectUnknown();
   }
   {

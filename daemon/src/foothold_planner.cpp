@@ -14,17 +14,19 @@ FootholdPlanner::FootholdPlanner(const FootholdConfig& config) : config_(config)
 }
 
 Eigen::Vector3d FootholdPlanner::foothold(int foot, const FootholdInput& in) const {
-  const double c = std::cos(in.base_yaw), s = std::sin(in.base_yaw);
+  // The hip is where the base will be heading at touchdown, turning at the commanded rate.
+  const double yaw = in.base_yaw + in.yaw_rate_cmd * in.time_to_touchdown;
+  const double c = std::cos(yaw), s = std::sin(yaw);
   const Eigen::Vector2d& hip = config_.hip_offset[foot];
   const Eigen::Vector2d hip_world(c * hip.x() - s * hip.y(), s * hip.x() + c * hip.y());
   const Eigen::Vector2d v = in.velocity.head<2>();
   const Eigen::Vector2d v_cmd = in.velocity_cmd.head<2>();
   const Eigen::Vector2d hip_at_touchdown =
-      in.base_position.head<2>() + v * in.time_to_touchdown + hip_world;
+      in.base_position.head<2>() + v_cmd * in.time_to_touchdown + hip_world;
 
   // v × ω_cmd with ω_cmd = (0, 0, ω): (v_y·ω, −v_x·ω).
   const Eigen::Vector2d v_cross_w(v.y() * in.yaw_rate_cmd, -v.x() * in.yaw_rate_cmd);
-  Eigen::Vector2d step = 0.5 * in.stance_duration * v + capture_gain_ * (v - v_cmd) +
+  Eigen::Vector2d step = 0.5 * in.stance_duration * v_cmd + capture_gain_ * (v - v_cmd) +
                          0.5 * (config_.base_height / config_.gravity) * v_cross_w;
   const double length = step.norm();
   if (length > config_.max_step_m) step *= config_.max_step_m / length;

@@ -47,6 +47,28 @@ void GaitScheduler::request(GaitType type) {
   if (type == GaitType::Stand) latched_ = current().contacts(phase_);
 }
 
+bool GaitScheduler::retime(GaitType type, double period_s, double duty) {
+  if (type == GaitType::Stand || !(period_s > 0.0) || !(duty > 0.0 && duty <= 1.0)) return false;
+  Gait& g = table_[index(type)];
+  if (type != gait_) {
+    g.period_s = period_s;
+    g.duty = duty;
+    return true;
+  }
+  pending_.active = g.period_s != period_s || g.duty != duty;
+  pending_.period_s = period_s;
+  pending_.duty = duty;
+  return true;
+}
+
+void GaitScheduler::applyPendingTiming() {
+  if (!pending_.active) return;
+  Gait& g = table_[index(gait_)];
+  g.period_s = pending_.period_s;
+  g.duty = pending_.duty;
+  pending_.active = false;
+}
+
 ContactMask GaitScheduler::contacts() const {
   const ContactMask now = current().contacts(phase_);
   return target_ == GaitType::Stand ? static_cast<ContactMask>(now | latched_) : now;
@@ -67,15 +89,17 @@ void GaitScheduler::advance(double dt) {
     phase_ = next - std::floor(next);
     latched_ |= current().contacts(phase_);
     if (latched_ == kAllFeet) {
+      applyPendingTiming();  // the gait stopped: its new timing is for its next start
       gait_ = GaitType::Stand;
       phase_ = 0.0;
       latched_ = 0;
     }
     return;
   }
-  if (next >= 1.0 && target_ != gait_) {
-    // Cycle boundary: start the new gait, carrying the time past the boundary over.
+  if (next >= 1.0 && (target_ != gait_ || pending_.active)) {
+    // Cycle boundary: start the new gait or timing, carrying the time past the boundary over.
     const double overshoot_s = (next - 1.0) * g.period_s;
+    applyPendingTiming();
     gait_ = target_;
     next = overshoot_s / current().period_s;
   }

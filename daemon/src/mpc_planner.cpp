@@ -6,9 +6,15 @@
 #include <string>
 
 #include "quadmpc/dynamics/configuration.hpp"
+#include "quadmpc/dynamics/kinematics.hpp"
 
 namespace quadmpc::daemon {
 namespace {
+
+// Gaits whose period and duty factor follow the config and the commands.
+bool twoBeat(GaitType type) {
+  return type == GaitType::Trot || type == GaitType::Pace || type == GaitType::Bound;
+}
 
 RateLimits rateLimits(const DaemonConfig& config) {
   RateLimits r;
@@ -23,13 +29,17 @@ std::array<Gait, kNumGaitTypes> gaitTable(const GaitDefaults& defaults) {
     table[i] = defaultGait(static_cast<GaitType>(i));
     // The config's period and duty factor apply to the two-beat gaits the robot uses; the walk
     // keeps its own four-beat table (a 0.5 duty factor would leave it on two feet).
-    const auto type = static_cast<GaitType>(i);
-    if (type == GaitType::Trot || type == GaitType::Pace || type == GaitType::Bound) {
+    if (twoBeat(static_cast<GaitType>(i))) {
       table[i].period_s = defaults.step_period;
       table[i].duty = defaults.duty_factor;
     }
   }
   return table;
+}
+
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
 bool finite(const Policy& p) {
@@ -82,6 +92,22 @@ Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model&
   return x;
 }
 
+FootholdConfig footholdConfig(const DaemonConfig& config, const dynamics::Model& model) {
+  const Eigen::VectorXd x = standingState(config, model);
+  dynamics::Data data(model);
+  dynamics::forwardKinematics(model, data, x.head(model.nq));
+  FootholdConfig out;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const int id = model.frameId(config.robot.feet[f]);
+    // The standing pose has a level, unrotated base: world offsets are base-frame offsets.
+    out.hip_offset[f] = (dynamics::updateFramePlacement(model, data, id).p - x.head<3>()).head<2>();
+  }
+  out.base_height = config.gaits.body_height;
+  out.capture_gain = config.gaits.capture_gain;
+  out.max_step_m = config.gaits.max_step;
+  return out;
+}
+
 MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const DaemonConfig& config)
     : model_(std::move(model)),
       knots_(config.solver.knots),
@@ -91,6 +117,7 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
       gaits_(gaitTable(config.gaits)),
       scheduler_(gaits_),
       limiter_(rateLimits(config)),
+      footholds_(footholdConfig(config, *model_)),
       x0_(model_->nq + model_->nv) {
   if (knots_ < 1 || knots_ > kMaxKnots) {
     throw std::invalid_argument("solver.knots must be in [1, " + std::to_string(kMaxKnots) + "]");
@@ -126,6 +153,49 @@ GaitType MpcPlanner::wantedGait(const EstimateSnapshot& estimate,
   return g == GaitType::Stand ? default_gait_ : g;
 }
 
+void MpcPlanner::applyCommandedTiming(GaitType gait, const dds::GaitParameters& params) {
+  // The command filter has already bounded these (commands: limits) and replaced unset ones
+  // with the configured defaults.
+  if (!twoBeat(gait)) return;
+  const Gait& g = scheduler_.gaitTable(gait);
+  if (g.period_s != params.step_period || g.duty != params.duty_factor ||
+      scheduler_.retimePending()) {
+    scheduler_.retime(gait, params.step_period, params.duty_factor);
+  }
+}
+
+void MpcPlanner::planFootholds(const Eigen::Vector3d& velocity_cmd,
+                               solver::LocomotionCommand& lc) const {
+  lc.next_foothold_given = 0;
+  const Eigen::Quaterniond orientation(x0_[6], x0_[3], x0_[4], x0_[5]);  // q stores x, y, z, w
+  const double yaw = yawOf(orientation);
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  FootholdInput in;
+  in.base_position = x0_.head<3>();
+  in.base_yaw = yaw;
+  in.velocity = orientation * x0_.segment<3>(kNq);  // v's linear part is in the base frame
+  in.velocity_cmd = {c * velocity_cmd.x() - s * velocity_cmd.y(),
+                     s * velocity_cmd.x() + c * velocity_cmd.y(), 0.0};
+  in.yaw_rate_cmd = velocity_cmd.z();
+  for (int f = 0; f < kNumFeet; ++f) {
+    int k0 = 0;
+    while (k0 < knots_ && inContact(schedule_[k0], f)) ++k0;  // the next swing starts at k0,
+    if (k0 == knots_) continue;                               // (none in the horizon)
+    int k1 = k0;
+    while (k1 < knots_ && !inContact(schedule_[k1], f)) ++k1;  // lands at k1
+    int k2 = k1;
+    while (k2 < knots_ && inContact(schedule_[k2], f)) ++k2;  // and lifts off again at k2
+    in.time_to_touchdown = k1 * dt_;
+    // The stance the horizon sees (the swing's length when it ends before the stance starts),
+    // as the locomotion problem's own heuristic takes it for the later touchdowns: with the
+    // gait's full stance time instead, the early plans of a foot's next step put it further
+    // forward and the robot trots ~8 % faster than commanded (quadmpc-lockstep trot).
+    in.stance_duration = (k2 > k1 ? k2 - k1 : k1 - k0) * dt_;
+    lc.next_foothold[f] = footholds_.foothold(f, in).head<2>();
+    lc.next_foothold_given |= static_cast<solver::StanceMask>(1U << f);
+  }
+}
+
 bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command,
                       Policy& out) {
   const auto started = std::chrono::steady_clock::now();
@@ -143,6 +213,7 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
 
   // Contact schedule over the horizon.
   const GaitType gait = wantedGait(estimate, command);
+  applyCommandedTiming(gait, command.gait);
   scheduler_.request(gait);
   scheduler_.advance(elapsed);
   scheduler_.contactSchedule(dt_, knots_, schedule_.data());
@@ -165,6 +236,7 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
 
   x0_.head(kNq) = estimate.q;
   x0_.tail(kNv) = estimate.v;
+  planFootholds(vcmd, lc);
   problem_->update(x0_, std::span<const solver::StanceMask>(stance_.data(), knots_), lc);
 
   // Warm start: the previous solution shifted to now; cold: x0 everywhere, holding torques.

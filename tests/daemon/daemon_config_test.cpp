@@ -68,6 +68,8 @@ TEST(DaemonConfig, TheShippedConfigIsValid) {
   EXPECT_DOUBLE_EQ(c.solver.weights.swing_foot, 1000.0);
   EXPECT_EQ(c.threads.control.priority, 80);
   EXPECT_EQ(c.gaits.gait, "trot");
+  EXPECT_LT(c.gaits.capture_gain, 0.0);  // √(h/g)
+  EXPECT_DOUBLE_EQ(c.gaits.max_step, 0.2);
   EXPECT_DOUBLE_EQ(c.commands.velocity_decay_s, 0.2);
   EXPECT_DOUBLE_EQ(c.safety.sitting_joints.at("RR_calf_joint"), -2.6);
 }
@@ -173,6 +175,10 @@ TEST(DaemonConfig, EachBrokenConfigGivesItsSpecificMessage) {
        "feet: [FL_foot, FR_foot, RL_foot, RR_toe]",
        {"robot.feet: 'RR_toe' is not a frame of the URDF"}},
       {"missing-urdf", "robot.urdf  #", "robot.nothing  #", {"robot.urdf: cannot load"}},
+      {"step-too-long",
+       "  max_step: 0.2 ",
+       "  max_step: 2.0 ",
+       {"gaits.max_step: 2 is outside [0.01, 0.5]"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

@@ -68,7 +68,8 @@ TEST(DaemonFootholdPlanner, CapturePointCentrifugalYawAndTouchdownTime) {
   EXPECT_NEAR(planner.captureGain(), k, 1e-15);
   FootholdInput in;
   in.base_position = Eigen::Vector3d(1.0, 2.0, 0.3);
-  in.base_yaw = M_PI / 2;  // facing +y: the FR hip (0.2, −0.1) is at (0.1, 0.2) in the world
+  in.base_yaw = M_PI / 2 - 0.1;  // turning at 1 rad/s for 0.1 s: facing +y at touchdown, where
+                                 // the FR hip (0.2, −0.1) is at (0.1, 0.2) in the world
   in.velocity = Eigen::Vector3d(0.0, 0.6, 0.0);
   in.velocity_cmd = Eigen::Vector3d(0.0, 0.5, 0.0);
   in.yaw_rate_cmd = 1.0;
@@ -77,7 +78,7 @@ TEST(DaemonFootholdPlanner, CapturePointCentrifugalYawAndTouchdownTime) {
   const Eigen::Vector3d p = planner.foothold(kFR, in);
   // v × ω = (0.6·1, −0·1) = (0.6, 0): outward of a left turn while heading +y.
   const double x = 1.0 + 0.1 + 0.5 * (0.3 / 9.81) * 0.6;
-  const double y = 2.0 + 0.6 * 0.1 + 0.2 + 0.5 * 0.2 * 0.6 + k * 0.1;
+  const double y = 2.0 + 0.5 * 0.1 + 0.2 + 0.5 * 0.2 * 0.5 + k * 0.1;
   EXPECT_NEAR(p.x(), x, 1e-12);
   EXPECT_NEAR(p.y(), y, 1e-12);
 }

@@ -3,6 +3,7 @@
 // horizon preview, allocation-freedom.
 #include "quadmpc/daemon/gait_scheduler.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,51 @@ TEST(DaemonGaitScheduler, GaitToGaitSwitchesAtTheCycleBoundary) {
   EXPECT_NEAR(s.phase(), 0.01, 1e-9);
   EXPECT_EQ(s.contacts(), FL | FR | RL);
   EXPECT_FALSE(s.transitioning());
+}
+
+TEST(DaemonGaitScheduler, RetimingTheRunningGaitWaitsForTheCycleBoundary) {
+  GaitScheduler s;  // trot 0.5 s, duty 0.5
+  s.request(GaitType::Trot);
+  s.advance(0.1);  // phase 0.2
+  ASSERT_TRUE(s.retime(GaitType::Trot, 0.8, 0.6));
+  EXPECT_TRUE(s.retimePending());
+  EXPECT_EQ(s.gaitTable(GaitType::Trot).period_s, 0.5);  // not mid-step
+  s.advance(0.39);                                       // phase 0.98 of the old timing
+  EXPECT_NEAR(s.phase(), 0.98, 1e-9);
+  EXPECT_EQ(s.contacts(), FR | RL);
+  s.advance(0.02);  // crosses the boundary by 0.01 s: 0.01 / 0.8 into the new cycle
+  EXPECT_FALSE(s.retimePending());
+  EXPECT_EQ(s.gaitTable(GaitType::Trot).period_s, 0.8);
+  EXPECT_EQ(s.gaitTable(GaitType::Trot).duty, 0.6);
+  EXPECT_NEAR(s.phase(), 0.0125, 1e-9);
+  // Duty 0.6: FR and RL (offset 0.5, foot phase 0.5125) are still in stance with FL and RR.
+  EXPECT_EQ(s.contacts(), kAllFeet);
+  s.advance(0.8 * 0.6);  // FL and RR lift off after 0.6 of the new 0.8 s cycle
+  EXPECT_EQ(s.contacts(), FR | RL);
+}
+
+TEST(DaemonGaitScheduler, RetimingAnotherGaitAppliesAtOnceAndBadTimingsAreRefused) {
+  GaitScheduler s;
+  s.request(GaitType::Trot);
+  s.advance(0.1);
+  ASSERT_TRUE(s.retime(GaitType::Pace, 0.4, 0.55));
+  EXPECT_FALSE(s.retimePending());
+  EXPECT_EQ(s.gaitTable(GaitType::Pace).period_s, 0.4);
+  EXPECT_FALSE(s.retime(GaitType::Stand, 0.4, 0.5));
+  EXPECT_FALSE(s.retime(GaitType::Trot, 0.0, 0.5));
+  EXPECT_FALSE(s.retime(GaitType::Trot, 0.5, 1.5));
+  EXPECT_FALSE(s.retime(GaitType::Trot, 0.5, std::nan("")));
+  EXPECT_EQ(s.gaitTable(GaitType::Trot).period_s, 0.5);
+  // Asking for the running gait's own timing cancels a pending retime.
+  ASSERT_TRUE(s.retime(GaitType::Trot, 0.7, 0.5));
+  ASSERT_TRUE(s.retime(GaitType::Trot, 0.5, 0.5));
+  EXPECT_FALSE(s.retimePending());
+  // Settling to stand: the new timing is in the table once the gait has stopped.
+  ASSERT_TRUE(s.retime(GaitType::Trot, 0.7, 0.5));
+  s.request(GaitType::Stand);
+  for (int i = 0; i < 100 && s.gait() != GaitType::Stand; ++i) s.advance(0.01);
+  ASSERT_EQ(s.gait(), GaitType::Stand);
+  EXPECT_EQ(s.gaitTable(GaitType::Trot).period_s, 0.7);
 }
 
 // Between the gaits without a flight phase of their own (stand, trot, walk, pace, bound), every

@@ -112,6 +112,81 @@ TEST_F(MpcPlannerTest, TrotCommandFollowsTheGaitScheduleAndCommand) {
   EXPECT_GT(advance / (p.n * p.dt), 0.2);
 }
 
+// The knot at which foot f next touches down after a swing (n: none in the horizon).
+int touchdownKnot(const Policy& p, int f) {
+  int k = 0;
+  while (k < p.n && inContact(p.contacts[k], f)) ++k;
+  if (k == p.n) return p.n;
+  while (k < p.n && !inContact(p.contacts[k], f)) ++k;
+  return k;
+}
+
+TEST_F(MpcPlannerTest, CommandedStepPeriodAndDutyFactorChangeTheSchedule) {
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(plan());
+  locomote(0.3);
+  for (int i = 0; i < 30; ++i) ASSERT_TRUE(plan());
+  command_.gait.step_period = 0.4;
+  command_.gait.duty_factor = 0.5;
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(plan());  // 1 s: past the cycle boundary
+  const Gait& trot = planner_->scheduler().gaitTable(GaitType::Trot);
+  EXPECT_EQ(trot.period_s, 0.4);
+  EXPECT_EQ(trot.duty, 0.5);
+  // Duty 0.5: no double support left, and the pairs alternate every 0.2 s (20 knots).
+  const Policy& p = *policy_;
+  int last_switch = -1, switches = 0;
+  for (int k = 0; k < p.n; ++k) {
+    EXPECT_TRUE(p.contacts[k] == 0b1001 || p.contacts[k] == 0b0110)
+        << k << ": " << int{p.contacts[k]};
+    if (k > 0 && p.contacts[k] != p.contacts[k - 1]) {
+      if (last_switch >= 0) {
+        EXPECT_EQ(k - last_switch, 20);
+      }
+      last_switch = k;
+      ++switches;
+    }
+  }
+  EXPECT_GE(switches, 2);
+}
+
+// The swing arcs land where the foothold planner puts the feet: the capture-point term moves a
+// foothold by √(h/g)·Δv for a velocity error Δv (the Raibert term follows the command), here
+// against two planners that differ only in the estimated velocity of their last plan.
+TEST_F(MpcPlannerTest, FootholdsFollowTheEstimatedVelocityWithTheCapturePointTerm) {
+  MpcPlanner other(model_, config_);
+  Policy other_policy;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(plan());
+    ASSERT_TRUE(other.plan(estimate_, command_, other_policy));
+  }
+  locomote(0.5);
+  for (int i = 0; i < 60; ++i) {
+    estimate_.v[0] = 0.5;
+    ASSERT_TRUE(plan());
+    ASSERT_TRUE(other.plan(estimate_, command_, other_policy));
+  }
+  const double dv = 0.2;
+  estimate_.v[0] = 0.5;
+  ASSERT_TRUE(plan());
+  estimate_.v[0] = 0.5 + dv;
+  ASSERT_TRUE(other.plan(estimate_, command_, other_policy));
+
+  const double k = std::sqrt(config_.gaits.body_height / 9.81);
+  int checked = 0;
+  for (int f = 0; f < kNumFeet; ++f) {
+    const int td = touchdownKnot(*policy_, f);
+    ASSERT_EQ(td, touchdownKnot(other_policy, f));
+    if (td == 0 || td >= policy_->n) continue;
+    const Eigen::Vector3d a = planner_->problem().swingTarget(td - 1, f);
+    const Eigen::Vector3d b = other.problem().swingTarget(td - 1, f);
+    EXPECT_NEAR(b.x() - a.x(), k * dv, 1e-9) << f;
+    EXPECT_NEAR(b.y() - a.y(), 0.0, 1e-9) << f;
+    // On the ground (the foot frame a foot radius above it).
+    EXPECT_NEAR(a.z(), config_.robot.foot_radius, 0.01) << f;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+}
+
 TEST_F(MpcPlannerTest, ReplanningIsWarmAndDoesNotAllocate) {
   locomote(0.3);
   ASSERT_TRUE(plan());

@@ -210,6 +210,7 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
   // travel during the following stance (Raibert's heuristic).
   for (int f = 0; f < 4; ++f) {
     Vector3 from = start[f];
+    bool first_swing = true;
     int k = 0;
     while (k < T) {
       if (inStance(stance[k], f)) {
@@ -226,7 +227,11 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
       const Eigen::Vector2d hip =
           base_xy(k1) + rotate(yaw, foot_offsets_[f].x(), foot_offsets_[f].y());
       const Eigen::Vector2d shift = rotate(yaw, cmd.vx, cmd.vy) * (0.5 * stance_time);
-      const Vector3 to(hip.x() + shift.x(), hip.y() + shift.y(), ground);
+      Vector3 to(hip.x() + shift.x(), hip.y() + shift.y(), ground);
+      if (first_swing && (cmd.next_foothold_given >> f & 1U) != 0) {
+        to.head<2>() = cmd.next_foothold[f];
+      }
+      first_swing = false;
       for (int i = k0; i < k1; ++i) {
         const double s = static_cast<double>(i - k0 + 1) / (k1 - k0);
         Vector3 p = (1.0 - s) * from + s * to;

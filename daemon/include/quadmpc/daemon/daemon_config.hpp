@@ -81,6 +81,10 @@ struct GaitDefaults {
   double duty_factor = 0.6;
   double step_height = 0.08;
   double body_height = 0.28;
+  // Footholds (daemon/include/quadmpc/daemon/foothold_planner.hpp): the capture-point gain k
+  // (negative: √(h/g) of the body height) and the longest step from under the hip.
+  double capture_gain = -1.0;
+  double max_step = 0.2;
 };
 
 struct ThreadConfig {

@@ -1,12 +1,15 @@
 #pragma once
 // Where a swinging foot should land: the Raibert heuristic plus a capture-point correction and
-// a centrifugal term, in the form used on the MIT Cheetah 3:
+// a centrifugal term, after the MIT Cheetah 3's, with the hip's path and the Raibert term taken
+// along the commanded velocity (the MPC plans the base along it) and the measured velocity
+// feeding the capture point:
 //
-//   p = p_hip(t_td) + (T_stance/2)·v + k·(v − v_cmd) + ½·(h/g)·(v × ω_cmd)
+//   p = p_hip(t_td) + (T_stance/2)·v_cmd + k·(v − v_cmd) + ½·(h/g)·(v × ω_cmd)
 //
 //   p_hip(t_td)   the hip's ground projection at touchdown: the hip offset rotated by the
-//                 base yaw, added to the base position moved by v over the remaining swing;
-//   (T_stance/2)·v  Raibert: land so that the stance is centred under the hip;
+//                 base yaw turned on at ω_cmd over the remaining swing, added to the base
+//                 position moved by v_cmd over that time;
+//   (T_stance/2)·v_cmd  Raibert: land so that the stance is centred under the hip;
 //   k·(v − v_cmd)  capture-point term, k = √(h/g) by default (the linear inverted pendulum's
 //                 time constant): stepping further in the direction of a velocity error is
 //                 what brings the velocity back to the command;
@@ -34,7 +37,7 @@ struct FootholdConfig {
 struct FootholdInput {
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world
   double base_yaw = 0.0;
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // base linear velocity, world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // measured base velocity, world
   Eigen::Vector3d velocity_cmd = Eigen::Vector3d::Zero();  // commanded, world
   double yaw_rate_cmd = 0.0;
   double stance_duration = 0.25;   // T_stance of the gait, s

@@ -3,8 +3,11 @@
 // estimate and command to a time-stamped policy.
 //
 //   1. the gait scheduler follows the estimate's clock and sets the contact schedule over the
-//      horizon (the commanded gait while the safety machine is in LOCOMOTE, else stand);
-//   2. the locomotion problem's knots are updated in place (contacts, swing arcs, references);
+//      horizon (the commanded gait while the safety machine is in LOCOMOTE, else stand, with
+//      the command's step period and duty factor for the two-beat gaits);
+//   2. the foothold planner picks each foot's next touchdown (Raibert, capture point,
+//      centrifugal term) from the estimated velocity, and the locomotion problem's knots are
+//      updated in place (contacts, swing arcs to those footholds, references);
 //   3. the previous solution is shifted by the elapsed time (the warm start);
 //   4. a fixed number of Box-FDDP iterations run;
 //   5. the result is written, every field, into the policy slot the caller hands in.
@@ -17,6 +20,7 @@
 #include "quadmpc/daemon/command_rate_limiter.hpp"
 #include "quadmpc/daemon/daemon_config.hpp"
 #include "quadmpc/daemon/estimate_mailbox.hpp"
+#include "quadmpc/daemon/foothold_planner.hpp"
 #include "quadmpc/daemon/gait_scheduler.hpp"
 #include "quadmpc/daemon/policy.hpp"
 #include "quadmpc/dds/commands.hpp"
@@ -42,6 +46,9 @@ struct PlanStats {
 solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj);
 // The standing state [q; v] of the config's standing pose, in the model's joint order.
 Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model);
+// The foothold planner of the config: hips where the standing pose puts the feet, the gaits'
+// body height, capture gain and step limit.
+FootholdConfig footholdConfig(const DaemonConfig& config, const dynamics::Model& model);
 
 class MpcPlanner {
  public:
@@ -66,6 +73,8 @@ class MpcPlanner {
 
  private:
   GaitType wantedGait(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command) const;
+  void applyCommandedTiming(GaitType gait, const dds::GaitParameters& params);
+  void planFootholds(const Eigen::Vector3d& velocity_cmd, solver::LocomotionCommand& lc) const;
 
   std::shared_ptr<const dynamics::Model> model_;
   int knots_;
@@ -80,6 +89,7 @@ class MpcPlanner {
   std::array<Gait, kNumGaitTypes> gaits_;
   GaitScheduler scheduler_;
   CommandRateLimiter limiter_;
+  FootholdPlanner footholds_;
   std::int64_t last_t_ns_ = 0;
   std::array<ContactMask, kMaxKnots> schedule_{};
   std::array<solver::StanceMask, kMaxKnots> stance_{};

@@ -7,7 +7,8 @@
 //   - body height and step height:
 // stance feet become the knot's contacts (with force regularization toward an equal share of the
 // weight and a linearized friction cone), swing feet track a swing arc from where they lifted off
-// toward a Raibert-style foothold (under the hip at touchdown, plus half the stance-time travel),
+// toward a Raibert-style foothold (under the hip at touchdown, plus half the stance-time travel,
+// or the caller's foothold for the first touchdown),
 // and the base tracks the commanded velocity, height and heading, with state regularization,
 // control regularization toward the nominal posture's holding torques for the knot's stance
 // feet, joint-limit barriers and torque bounds (for Box-FDDP).
@@ -49,14 +50,20 @@ struct LocomotionSettings {
   bool torque_bounds = true;
 };
 
+// One bit per foot (bit i = settings.feet[i] in stance).
+using StanceMask = std::uint8_t;
+
 struct LocomotionCommand {
   double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // heading frame
   double body_height = 0.28;                  // base height above the ground
   double step_height = 0.06;                  // swing apex above the lift-off height
+  // Footholds chosen by the caller for each foot's first touchdown in the horizon (world x, y;
+  // the height is the problem's ground). Bit f of next_foothold_given selects foot f; the other
+  // feet, and every later touchdown, use the built-in heuristic. The daemon passes its
+  // foothold planner's choice here, which adds the capture-point term the built-in one lacks.
+  std::array<Eigen::Vector2d, 4> next_foothold{};
+  StanceMask next_foothold_given = 0;
 };
-
-// One bit per foot (bit i = settings.feet[i] in stance).
-using StanceMask = std::uint8_t;
 
 class LocomotionProblem {
  public:
