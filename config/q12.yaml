@@ -175,6 +175,8 @@ control:
   rate_hz: 1000         # control loop; also the bus-load check's cycle rate
   impedance_kp: 20.0    # N m/rad at the joint, joint_impedance only
   impedance_kd: 0.5     # N m s/rad, joint_impedance only
+  hold_kp: 20.0         # torque only: the drivers' PD around the state each command came from,
+  hold_kd: 0.5          # so they hold the joints if commands stop for a while (daemon/README.md)
   torque_limit: 20.0    # N m at the joint: |τ| allowed from the policy
 
 # Where orientation, angular velocity and acceleration come from.
@@ -264,6 +266,7 @@ solver:
   iterations: 1               # FDDP iterations per solve
   threads: 1                  # OpenMP threads for the shooting problem
   rate_hz: 100                # solves per second on absolute deadlines (1..1000)
+  max_duty_cycle: 0.8         # at most this share of its core: rests >= solve x 0.25
   friction_coefficient: 0.7
   weights:
     base_position: 100.0

@@ -58,6 +58,10 @@ control:
   rate_hz: 1000         # 100..10000; the control thread's period and the bus-load cycle
   impedance_kp: 20.0    # N m/rad at the joint (joint_impedance); checked against motor kp range
   impedance_kd: 0.5     # N m s/rad (joint_impedance); checked against motor kd range
+  hold_kp: 20.0         # torque: each command also carries this PD around the joint state it
+  hold_kd: 0.5          # was computed from. It adds almost nothing when it arrives, but if the
+                        # commands stop (the computer stalls) the drivers hold the joints
+                        # instead of playing the last torque open-loop. 0 0: pure torque.
   torque_limit: 20.0    # N m at the joint, > 0; must not exceed motor torque x gear ratio
 
 imu:
@@ -131,6 +135,9 @@ solver:                       # the whole-body FDDP MPC of the solver thread
   iterations: 1               # 1..100 FDDP iterations per solve
   threads: 1                  # 1..64 OpenMP threads
   rate_hz: 100                # solves per second on absolute deadlines (1..1000)
+  max_duty_cycle: 0.8         # 0.1..1: the share of its core the solver may take; after a
+                              # solve it rests >= solve x (1 - d) / d, so that it never uses up
+                              # the core's real-time budget, which it shares with the control loop
   friction_coefficient: 0.7   # 0.01..5, the friction cone's mu
   weights:                    # all >= 0
     base_position: 100.0

@@ -89,7 +89,13 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
           c.tau_ff[j] = std::clamp(eval.u_ff[j], -limit[j], limit[j]);
         }
       } else {
-        for (int j = 0; j < kNumJoints; ++j) c.tau_ff[j] = eval.u[j];
+        for (int j = 0; j < kNumJoints; ++j) {
+          c.tau_ff[j] = eval.u[j];
+          c.q_des[j] = in.q[j];
+          c.dq_des[j] = in.dq[j];
+          c.kp[j] = config_.hold_kp;
+          c.kd[j] = config_.hold_kd;
+        }
       }
       break;
     case ActuatorMode::Damping:

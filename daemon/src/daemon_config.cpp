@@ -189,6 +189,8 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("rate_hz", c.control.rate_hz, 100.0, 10'000.0);
     s.number("impedance_kp", c.control.impedance_kp, 0.0);
     s.number("impedance_kd", c.control.impedance_kd, 0.0);
+    s.number("hold_kp", c.control.hold_kp, 0.0);
+    s.number("hold_kd", c.control.hold_kd, 0.0);
     s.number("torque_limit", c.control.torque_limit, 0.0);
     if (c.control.torque_limit <= 0.0) s.error("control.torque_limit", "must be positive");
     s.rejectUnknown();
@@ -314,6 +316,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.integer("iterations", v.iterations, 1, 100);
     s.integer("threads", v.threads, 1, 64);
     s.number("rate_hz", v.rate_hz, 1.0, 1000.0);
+    s.number("max_duty_cycle", v.max_duty_cycle, 0.1, 1.0);
     s.number("friction_coefficient", v.friction_coefficient, 0.01, 5.0);
     Section w(s.child("weights"), "solver.weights", file, errors);
     auto& ww = v.weights;
@@ -454,6 +457,9 @@ RobotBinding bindToModel(const DaemonConfig& c, const dynamics::Model& model,
     if (c.control.mode == ControlMode::JointImpedance) {
       gain("control.impedance_kp", c.control.impedance_kp, motor.ranges.kp_max);
       gain("control.impedance_kd", c.control.impedance_kd, motor.ranges.kd_max);
+    } else {
+      gain("control.hold_kp", c.control.hold_kp, motor.ranges.kp_max);
+      gain("control.hold_kd", c.control.hold_kd, motor.ranges.kd_max);
     }
     const double tau_max = motor.ranges.torque * motor.gear_ratio;
     if (c.control.torque_limit > tau_max)
@@ -578,6 +584,8 @@ ControlCoreConfig makeControlCoreConfig(const DaemonConfig& c, const dynamics::M
   cc.joint_impedance = c.control.mode == ControlMode::JointImpedance;
   cc.impedance_kp = c.control.impedance_kp;
   cc.impedance_kd = c.control.impedance_kd;
+  cc.hold_kp = c.control.hold_kp;
+  cc.hold_kd = c.control.hold_kd;
   cc.evaluator.torque_limit = Policy::Control::Constant(c.control.torque_limit);
   cc.evaluator.max_policy_age_ns = static_cast<std::int64_t>(c.safety.max_policy_age_s * 1e9);
   auto& s = cc.safety;

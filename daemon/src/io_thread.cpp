@@ -134,6 +134,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   std::array<double, kNumJoints> q{}, dq{}, tau{};
   SolveStats solves;
   std::uint64_t solves_dropped_logged = 0;
+  std::uint64_t rested_logged = 0;  // the solver's duty-cycle delays last logged
   std::unique_ptr<TelemetryRecorder> recorder;
   if (!record_dir.empty()) {
     recorder = std::make_unique<TelemetryRecorder>(record_dir);
@@ -194,6 +195,13 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       solves.add(r);
       if (recorder) recorder->solve(r);
       if (!r.finite) spdlog::error("solver: non-finite solution (solve {}), not published", r.seq);
+      if (r.rested > rested_logged && (rested_logged == 0 || r.rested >= rested_logged + 1000)) {
+        spdlog::warn(
+            "solver: solves take more than {:.0f} % of the solver's core; it rests after "
+            "each, below {:.0f} Hz ({} solves delayed so far)",
+            config.solver.max_duty_cycle * 100.0, config.solver.rate_hz, r.rested);
+        rested_logged = r.rested;
+      }
     });
     if (shared.solves.dropped() > solves_dropped_logged) {
       spdlog::warn("solve ring: {} records dropped",

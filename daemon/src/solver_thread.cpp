@@ -12,6 +12,25 @@
 
 namespace quadmpc::daemon {
 
+SolverPacing::SolverPacing(double rate_hz, double max_duty_cycle, std::int64_t start_ns)
+    : period_ns_(static_cast<std::int64_t>(std::llround(1e9 / rate_hz))),
+      rest_per_busy_((1.0 - max_duty_cycle) / max_duty_cycle),
+      deadline_ns_(start_ns),
+      rest_end_ns_(start_ns) {}
+
+std::int64_t SolverPacing::next(std::int64_t now_ns, bool& rested) {
+  deadline_ns_ += period_ns_;
+  if (deadline_ns_ < now_ns) deadline_ns_ = now_ns;
+  rested = deadline_ns_ < rest_end_ns_;
+  if (rested) deadline_ns_ = rest_end_ns_;
+  return deadline_ns_;
+}
+
+void SolverPacing::solved(std::int64_t started_ns, std::int64_t finished_ns) {
+  rest_end_ns_ =
+      finished_ns + std::llround(static_cast<double>(finished_ns - started_ns) * rest_per_busy_);
+}
+
 bool plannerActive(std::uint8_t safety_state) {
   const auto s = static_cast<SafetyState>(safety_state);
   return s == SafetyState::StandUp || s == SafetyState::Stand || s == SafetyState::Locomote;
@@ -34,15 +53,12 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
   dds::CommandSnapshot command;
   bool active = false;
   std::uint64_t last_tick = 0;
-  const auto period = static_cast<std::int64_t>(std::llround(1e9 / config.solver.rate_hz));
-  std::int64_t deadline = monotonicNowNs();
+  SolverPacing pacing(config.solver.rate_hz, config.solver.max_duty_cycle, monotonicNowNs());
+  std::uint64_t rested = 0;  // solves the duty-cycle limit delayed (the I/O thread logs them)
   while (!shared.stop.load(std::memory_order_relaxed)) {
-    // Absolute deadlines; a solve that overran starts the next one at once, without trying to
-    // catch up the missed ones.
-    deadline += period;
-    const std::int64_t now = monotonicNowNs();
-    if (deadline < now) deadline = now;
-    sleepUntilNs(deadline);
+    bool delayed = false;
+    sleepUntilNs(pacing.next(monotonicNowNs(), delayed));
+    rested += delayed ? 1 : 0;
 
     if (const dds::CommandSnapshot* c = shared.solver_commands.read()) command = *c;
     const EstimateSnapshot* estimate = shared.estimates.read();
@@ -58,7 +74,9 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
 
     SolveRecord r;
     Policy& slot = shared.policy.handoff.writeSlot();
+    const std::int64_t started = monotonicNowNs();
     const bool ok = planner->plan(*estimate, command, slot);
+    pacing.solved(started, monotonicNowNs());
     const PlanStats& st = planner->stats();
     if (ok) {
       shared.policy.handoff.publish();
@@ -79,6 +97,7 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     r.contacts = slot.contacts[0];
     r.warm = st.warm;
     r.finite = st.finite;
+    r.rested = rested;
     shared.solves.push(r);
   }
 }

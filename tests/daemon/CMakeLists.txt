@@ -26,6 +26,8 @@ quadmpc_add_gtest(daemon_control_loop_test SOURCES control_loop_test.cpp
   LIBS quadmpc_daemon_app quadmpc::dynamics TIMEOUT 120)
 quadmpc_add_gtest(daemon_mpc_planner_test SOURCES mpc_planner_test.cpp
   LIBS quadmpc_daemon_app quadmpc::dynamics TIMEOUT 120)
+quadmpc_add_gtest(daemon_solver_pacing_test SOURCES solver_pacing_test.cpp
+  LIBS quadmpc_daemon_app quadmpc::dynamics)
 quadmpc_add_gtest(daemon_cli_test SOURCES daemon_cli_test.cpp LABELS integration TIMEOUT 120)
 target_compile_definitions(daemon_cli_test PRIVATE QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>")
 add_dependencies(daemon_cli_test quadmpcd)

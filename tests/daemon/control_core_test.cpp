@@ -161,6 +161,37 @@ TEST(DaemonControlCore, JointImpedanceModeSendsThePolicysReferenceToTheDrivers) 
   }
 }
 
+// Torque mode with hold gains: the torque is still the policy's, and the drivers' PD sits on
+// the joint state the command was computed from, so it only acts once the joints move away
+// from it (commands stopped coming).
+TEST(DaemonControlCore, TorqueModeHoldGainsCenterTheDriversPdOnTheMeasuredState) {
+  ControlCoreConfig config = coreConfig();
+  config.hold_kp = 20.0;
+  config.hold_kd = 0.5;
+  auto handoff = std::make_unique<PolicyHandoff>();
+  auto ring = std::make_unique<TelemetryRing>();
+  ControlCore core(q12(), config, *handoff, *ring);
+  ControlInputs in = sensors(kStart, legPose(0.0, 1.1, -2.6));
+  in.request = SafetyRequest::StandUp;
+  core.tick(in);
+  const std::int64_t t = kStart + 1000 * kMs;
+  publishStandingPolicy(*handoff, t, 1);
+  ControlInputs now = sensors(t, legPose(0.1, 0.9, -1.4));
+  for (int j = 0; j < kNumJoints; ++j) now.dq[j] = 0.01 * j;
+  const JointCommands& c = core.tick(now);
+  ASSERT_EQ(c.mode, ActuatorMode::Mpc);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_DOUBLE_EQ(c.tau_ff[j], 1.5) << j;  // u_ff + K·δ with K = 0
+    EXPECT_DOUBLE_EQ(c.q_des[j], now.q[j]) << j;
+    EXPECT_DOUBLE_EQ(c.dq_des[j], now.dq[j]) << j;
+    EXPECT_DOUBLE_EQ(c.kp[j], 20.0);
+    EXPECT_DOUBLE_EQ(c.kd[j], 0.5);
+    // What the driver applies at the state the command was computed from: the policy's torque.
+    EXPECT_DOUBLE_EQ(
+        c.kp[j] * (c.q_des[j] - now.q[j]) + c.kd[j] * (c.dq_des[j] - now.dq[j]) + c.tau_ff[j], 1.5);
+  }
+}
+
 TEST(DaemonControlCore, AStalePolicyDampsOnceItIsOlderThanTheLimit) {
   Rig rig;
   const std::int64_t t = standUp(rig);

@@ -70,6 +70,8 @@ TEST(DaemonConfig, TheShippedConfigIsValid) {
   EXPECT_EQ(c.gaits.gait, "trot");
   EXPECT_LT(c.gaits.capture_gain, 0.0);  // √(h/g)
   EXPECT_DOUBLE_EQ(c.gaits.max_step, 0.2);
+  EXPECT_DOUBLE_EQ(c.control.hold_kp, 20.0);
+  EXPECT_DOUBLE_EQ(c.solver.max_duty_cycle, 0.8);
   EXPECT_DOUBLE_EQ(c.commands.velocity_decay_s, 0.2);
   EXPECT_DOUBLE_EQ(c.safety.sitting_joints.at("RR_calf_joint"), -2.6);
 }
@@ -175,6 +177,14 @@ TEST(DaemonConfig, EachBrokenConfigGivesItsSpecificMessage) {
        "feet: [FL_foot, FR_foot, RL_foot, RR_toe]",
        {"robot.feet: 'RR_toe' is not a frame of the URDF"}},
       {"missing-urdf", "robot.urdf  #", "robot.nothing  #", {"robot.urdf: cannot load"}},
+      {"hold-gain-beyond-motor-range",
+       "  hold_kp: 20.0 ",
+       "  hold_kp: 900.0 ",
+       {"control.hold_kp: 900 at joint", "beyond its range 500"}},
+      {"duty-cycle",
+       "  max_duty_cycle: 0.8 ",
+       "  max_duty_cycle: 1.5 ",
+       {"solver.max_duty_cycle: 1.5 is outside [0.1, 1]"}},
       {"step-too-long",
        "  max_step: 0.2 ",
        "  max_step: 2.0 ",

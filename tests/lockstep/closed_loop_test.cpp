@@ -158,6 +158,45 @@ TEST(LockstepClosedLoop, RecoversFromA40NewtonLateralPushWhileTrotting) {
   EXPECT_LT(std::abs(after.vy), 0.07);
 }
 
+// The control computer blacks out (this project's VM host stops vCPUs for 20–130 ms about
+// twice a second): 80 ms without a tick or a solve every 0.43 s, so the blackouts hit every
+// phase of the 0.5 s gait. The drivers' hold gains (control.hold_kp/kd, shipped) keep the
+// joints where they were; with pure torque (0, 0) the robot falls within a second or two. The
+// policy and IMU age limits are those of the process tests (1 s): with the shipped 50 ms an
+// 80 ms blackout damps, as it should on the robot.
+Options blackouts(Options o) {
+  o.settings.push_back("safety.max_policy_age_s=1.0");
+  o.settings.push_back("imu.timeout_s=1.0");
+  o.stall_every_s = 0.43;
+  o.stall_s = 0.08;
+  o.stall_from_s = 4.0;
+  return o;
+}
+
+TEST(LockstepClosedLoop, TrotsThroughControlComputerBlackouts) {
+  Options o = blackouts(options(12.0));
+  o.events.push_back(locomote(3.0, 0.5, 0.0));
+  const Result r = run(o);
+  const Window w = window(r, 6.0, 12.0, SafetyState::Locomote);
+  std::printf("trot with 80 ms blackouts: forward %.3f lateral %.3f m/s, height %.3f..%.3f m\n",
+              w.vx, w.vy, w.z_min, w.z_max);
+  EXPECT_GT(r.stalled_ticks, 900);
+  EXPECT_EQ(r.low_ticks, 0);
+  EXPECT_TRUE(w.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(w.vx - 0.5), 0.1);
+  EXPECT_GT(w.z_min, 0.2);
+}
+
+TEST(LockstepClosedLoop, WithoutHoldGainsTheBlackoutsFellTheRobot) {
+  Options o = blackouts(options(8.0));
+  o.settings.push_back("control.hold_kp=0");
+  o.settings.push_back("control.hold_kd=0");
+  o.events.push_back(locomote(3.0, 0.5, 0.0));
+  const Result r = run(o);
+  const Window w = window(r, 4.0, 8.0, SafetyState::Locomote);
+  EXPECT_FALSE(w.all_in_state) << "the robot kept trotting: the test above shows nothing";
+}
+
 TEST(LockstepClosedLoop, ASilentMotorDampsWithinTheConfiguredFiveMilliseconds) {
   // The shipped 5 ms motor timeout, on simulated time: no machine stall can fake it here.
   Options o = options(6.0);

@@ -139,6 +139,15 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
       m.stamp_ns = now_ns;
       shared->imu.publish();
     }
+    const bool stalled =
+        options.stall_every_s > 0.0 && t >= options.stall_from_s &&
+        std::fmod(t - options.stall_from_s, options.stall_every_s) < options.stall_s - 1e-9;
+    if (stalled) {  // the daemon's CPU is away: the simulator steps on alone
+      ++result.stalled_ticks;
+      simulation.compute_ground_truth(truth);
+      if (truth.position.z() < 0.12) ++result.low_ticks;
+      continue;
+    }
     for (std::size_t b = 0; b < loop.busCount(); ++b) loop.bus(b).bus().wait_readable(2);
 
     loop.tick(now_ns, 0, false);
@@ -150,7 +159,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     shared->telemetry.drain([](const daemon::TelemetryRecord&) {});
 
     // The solver, on simulated time.
-    if (publish_at == k) {
+    if (publish_at >= 0 && k >= publish_at) {  // (a blackout may have passed the tick)
       shared->policy.handoff.publish();
       publish_at = -1;
     }

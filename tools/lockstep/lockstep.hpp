@@ -8,6 +8,8 @@
 //   every solve_every ticks: MpcPlanner::plan on the newest estimate; the policy is published
 //                solve_latency ticks later, as if the solve had taken that long.
 //
+// Optional blackouts stop the daemon's side for a while (Options::stall_*).
+//
 // What it leaves out of the daemon: the thread timing (wake-up jitter, the real solve time)
 // and DDS (IMU samples and commands are handed over in process). The sim-labelled process
 // tests cover those with quadmpcd and quadmpc-sim as separate processes.
@@ -44,6 +46,12 @@ struct Options {
   int udp_port_base = 47101;
   std::vector<Event> events;
   int progress_every = 500;  // ticks between progress() calls
+  // Blackouts of the daemon's CPU, as this project's VM host causes them (20–130 ms about
+  // twice a second, daemon/README.md): every stall_every_s, for stall_s, neither the control loop
+  // nor the solver runs while the simulator goes on (its motors keep their last command).
+  double stall_every_s = 0.0;  // 0: none
+  double stall_s = 0.0;
+  double stall_from_s = 0.0;  // the first blackout
 };
 
 // One row per control tick.
@@ -71,6 +79,8 @@ struct Result {
   std::vector<double> solve_s;  // wall time of each plan()
   int solves = 0;
   int failed_solves = 0;
+  int stalled_ticks = 0;                 // ticks inside blackouts (no sample is recorded for them)
+  int low_ticks = 0;                     // blackout ticks with the trunk below 0.12 m
   std::vector<std::string> transitions;  // "t: FROM -> TO (reason): text"
 };
 

@@ -49,13 +49,24 @@ int main(int argc, char** argv) {
       csv = value();
     else if (a == "--port")
       o.udp_port_base = std::stoi(value());
-    else if (a == "--print-every")
+    else if (a == "--stall") {
+      // EVERY_S:STALL_S[:FROM_S]
+      const std::string v = value();
+      const auto c1 = v.find(':');
+      if (c1 == std::string::npos) throw std::invalid_argument("--stall EVERY_S:STALL_S[:FROM_S]");
+      o.stall_every_s = std::stod(v.substr(0, c1));
+      const auto c2 = v.find(':', c1 + 1);
+      o.stall_s =
+          std::stod(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1));
+      if (c2 != std::string::npos) o.stall_from_s = std::stod(v.substr(c2 + 1));
+    } else if (a == "--print-every")
       o.progress_every = std::stoi(value());
     else {
-      std::fprintf(stderr,
-                   "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
-                   "stand|trot|turn|push] [--vx V] [--yaw-rate W] [--solve-every N] [--latency "
-                   "N] [--set KEY=VALUE]... [--csv FILE] [--port P]\n");
+      std::fprintf(
+          stderr,
+          "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
+          "stand|trot|turn|push] [--vx V] [--yaw-rate W] [--solve-every N] [--latency "
+          "N] [--stall EVERY_S:STALL_S[:FROM_S]] [--set KEY=VALUE]... [--csv FILE] [--port P]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -102,6 +113,9 @@ int main(int argc, char** argv) {
     std::printf("solves %d (failed %d), plan() median %.2f ms p90 %.2f ms max %.2f ms\n", r.solves,
                 r.failed_solves, 1e3 * solve[solve.size() / 2], 1e3 * solve[solve.size() * 9 / 10],
                 1e3 * solve.back());
+  if (r.stalled_ticks > 0)
+    std::printf("blackouts: %d ticks, %d of them with the trunk below 0.12 m\n", r.stalled_ticks,
+                r.low_ticks);
   {
     // Means over the second half of the run (settled).
     Eigen::Vector4d sum = Eigen::Vector4d::Zero();

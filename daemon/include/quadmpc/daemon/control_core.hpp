@@ -33,6 +33,13 @@ struct ControlCoreConfig {
   bool joint_impedance = false;
   double impedance_kp = 20.0;  // N m/rad
   double impedance_kd = 0.5;   // N m s/rad
+  // Torque mode: each command also carries this PD around the joint state it was computed from
+  // (q_des = q̂, dq_des = dq̂). When it arrives the PD adds almost nothing (the joint moved for
+  // a fraction of a tick), so τ stays u_ff + K·δ; but when commands stop coming for a while (the
+  // control computer stalls: this project's VM host blacks out vCPUs for 20–100 ms), the
+  // drivers hold the joints where they were instead of playing the last torque open-loop.
+  double hold_kp = 0.0;  // N m/rad
+  double hold_kd = 0.0;  // N m s/rad
   PolicyEvaluatorConfig evaluator;
   SafetyConfig safety;
   StateEstimatorConfig estimator;

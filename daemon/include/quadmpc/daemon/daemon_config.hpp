@@ -49,6 +49,10 @@ struct ControlConfig {
   double rate_hz = 1000.0;
   double impedance_kp = 20.0;  // JointImpedance only, N m/rad at the joint
   double impedance_kd = 0.5;   // N m s/rad
+  // Torque only: the drivers' own PD around the state each command was computed from
+  // (ControlCoreConfig::hold_kp).
+  double hold_kp = 0.0;        // N m/rad at the joint
+  double hold_kd = 0.0;        // N m s/rad
   double torque_limit = 20.0;  // N m at the joint, |τ| the evaluator allows
 };
 
@@ -130,6 +134,12 @@ struct SolverConfig {
   // starve everything else on its core and be throttled by the kernel's RT bandwidth limit
   // (sched_rt_runtime_us: stalls of ~50 ms once a second).
   double rate_hz = 100.0;
+  // The most of its core the solver may take: after a solve of s seconds it rests at least
+  // s·(1 − d)/d, even when that lowers the rate. The kernel's RT budget (95 % of each second)
+  // is per CPU and shared with the control thread: a solver slower than its period would run
+  // back to back, use up the budget, and the kernel would then stall the control thread too,
+  // for tens of milliseconds (seen on this project's VM as 20–100 ms control gaps and falls).
+  double max_duty_cycle = 0.8;
   double friction_coefficient = 0.7;
   SolverWeights weights;
 };

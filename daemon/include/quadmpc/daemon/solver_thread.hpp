@@ -24,8 +24,27 @@ struct SolveRecord {
   std::uint8_t contacts = 0;                       // planned contacts at knot 0
   bool warm = false;
   bool finite = true;
+  std::uint64_t rested = 0;  // solves so far that the duty-cycle limit delayed
 };
 using SolveRing = SpscRing<SolveRecord, 1024>;
+
+// When the solver thread starts its solves: on absolute deadlines a period apart; after an
+// overrun at once, without catching up the missed ones; and never before the rest the duty-cycle
+// limit asks after each solve (SolverConfig::max_duty_cycle says why).
+class SolverPacing {
+ public:
+  SolverPacing(double rate_hz, double max_duty_cycle, std::int64_t start_ns);
+  // The next start, at or after now_ns; `rested` tells whether the rest delayed it.
+  std::int64_t next(std::int64_t now_ns, bool& rested);
+  // A solve ran from started_ns to finished_ns.
+  void solved(std::int64_t started_ns, std::int64_t finished_ns);
+
+ private:
+  std::int64_t period_ns_;
+  double rest_per_busy_;
+  std::int64_t deadline_ns_;
+  std::int64_t rest_end_ns_;
+};
 
 // Whether the MPC should be planning in this safety state: while it drives (STAND, LOCOMOTE)
 // and during STAND_UP, so that a warm policy is ready when the stand-up completes.
