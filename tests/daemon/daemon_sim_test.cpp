@@ -6,7 +6,8 @@
 // Timing is never asserted tightly: this runs on a loaded 2-core VM where the simulator itself
 // falls behind by tens of milliseconds and the whole VM stalls for up to a few hundred now and
 // then, so the daemon runs with a 0.2 s motor timeout and 1 s policy and IMU age limits (--set),
-// and every wait has a generous deadline. The 5 ms motor-timeout reaction is checked on simulated
+// the simulated motors with a 0.3 s CAN timeout (config()), and every wait has a generous
+// deadline. The 5 ms motor-timeout reaction is checked on simulated
 // time by tests/lockstep. The tests run one at a time (RUN_SERIAL): two closed loops at once
 // would share two cores.
 #include <fcntl.h>
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -117,7 +119,29 @@ class DaemonWithSim : public ::testing::Test {
     Child c(argv, (dir_ / "ctl.log").string());
     return c.wait(20s);
   }
-  std::string config() const { return quadmpc::test::source_path("config/q12.yaml"); }
+  // The shipped config, but with the simulated motors' own CAN timeout at 0.3 s instead of the
+  // drivers' 0.1 s: this VM's host stops the daemon's vCPU for up to ~130 ms now and then, and
+  // a real driver would then disable itself, which is not what these tests are about (the
+  // daemon's hold gains carry the robot through the blackout; tests/lockstep shows that on
+  // simulated time). Written once per test next to its logs; the URDF path made absolute.
+  std::string config() {
+    if (!config_.empty()) return config_;
+    std::ifstream in(quadmpc::test::source_path("config/q12.yaml"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    const auto replace = [&s](const std::string& from, const std::string& to) {
+      const auto at = s.find(from);
+      if (at == std::string::npos) throw std::runtime_error("config/q12.yaml has no " + from);
+      s.replace(at, from.size(), to);
+    };
+    replace("urdf: robots/q12/robot.urdf",
+            "urdf: " + quadmpc::test::source_path("config/robots/q12/robot.urdf"));
+    replace("can_timeout_s: 0.1 ", "can_timeout_s: 0.3 ");
+    config_ = (dir_ / "q12.yaml").string();
+    std::ofstream(config_) << s;
+    return config_;
+  }
 
   // Polls the status and ground truth topics until `done` holds or `timeout` passes.
   bool waitFor(const std::function<bool()>& done, std::chrono::seconds timeout) {
@@ -226,6 +250,7 @@ class DaemonWithSim : public ::testing::Test {
   dds::Sample<dds::msg::Status> status_;
   dds::Sample<dds::msg::GroundTruth> truth_;
   bool have_status_ = false, have_truth_ = false;
+  std::string config_;
   std::uint8_t mode_ = 255;
   std::uint32_t fault_mask_ = 0;
   std::string reasons_;
