@@ -63,8 +63,9 @@ std::uint8_t statusMode(SafetyState s, std::uint32_t faults) {
   return 0;
 }
 
-// Solver figures for rt/quadmpc/status: the rate over the last status period and the newest
-// solve.
+// Solver figures for rt/quadmpc/status: the rate over the last full second and the newest
+// solve. (Over one 50 ms status period the rate would read 20 Hz whenever a stall of the host
+// left a single solve in it.)
 class SolveStats {
  public:
   void add(const SolveRecord& r) {
@@ -72,10 +73,15 @@ class SolveStats {
     ++count_;
   }
   void fill(dds::StatusReport& report, std::int64_t now) {
-    const double window = (now - window_start_) * 1e-9;
-    if (window_start_ > 0 && window > 0.0) report.solver_rate = count_ / window;
-    window_start_ = now;
-    count_ = 0;
+    if (window_start_ == 0) {
+      window_start_ = now;
+      count_ = 0;
+    } else if (now - window_start_ >= 1'000'000'000) {
+      rate_ = count_ / ((now - window_start_) * 1e-9);
+      window_start_ = now;
+      count_ = 0;
+    }
+    report.solver_rate = rate_;
     report.last_solve_time = last_.solve_ns * 1e-9;
     report.solver_iterations = static_cast<std::uint32_t>(last_.iterations);
     report.solver_cost = last_.cost;
@@ -86,6 +92,7 @@ class SolveStats {
   SolveRecord last_;
   std::uint64_t count_ = 0;
   std::int64_t window_start_ = 0;
+  double rate_ = 0.0;
 };
 
 }  // namespace
@@ -195,7 +202,8 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       solves.add(r);
       if (recorder) recorder->solve(r);
       if (!r.finite) spdlog::error("solver: non-finite solution (solve {}), not published", r.seq);
-      if (r.rested > rested_logged && (rested_logged == 0 || r.rested >= rested_logged + 1000)) {
+      // The first, cold solves are slow anyway: a steady overrun shows in the hundreds.
+      if (r.rested >= rested_logged + (rested_logged == 0 ? 100 : 1000)) {
         spdlog::warn(
             "solver: solves take more than {:.0f} % of the solver's core; it rests after "
             "each, below {:.0f} Hz ({} solves delayed so far)",
