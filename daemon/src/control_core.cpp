@@ -60,6 +60,7 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
   s.policy_stale = (eval.flags & (kEvalNoPolicy | kEvalStale)) != 0;
   s.imu_silent_ns = in.imu_silent_ns;
   s.policy_available = policy != nullptr;
+  s.policy_saturated = (eval.flags & kEvalClamped) != 0;
   s.solver_failure = in.solver_failure || (eval.flags & (kEvalNonFinite | kEvalBadEstimate)) != 0;
   const SafetyOutput& out = safety_.step(s);
 

@@ -207,7 +207,8 @@ const SafetyOutput& SafetyMachine::step(const SafetyInputs& in) {
       case SafetyState::StandUp:
         if (in.request == SafetyRequest::SitDown) {
           enter(SafetyState::SitDown, TransitionReason::OperatorRequest, -1, "sit down", in);
-        } else if (in.now_ns - entered_ns_ >= config_.stand_up_duration_ns && in.policy_available) {
+        } else if (in.now_ns - entered_ns_ >= config_.stand_up_duration_ns && in.policy_available &&
+                   !in.policy_saturated) {
           enter(SafetyState::Stand, TransitionReason::StandUpComplete, -1, "standing", in);
         }
         break;

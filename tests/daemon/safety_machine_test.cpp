@@ -161,6 +161,23 @@ TEST(DaemonSafetyMachine, WithoutAPolicyStandUpHoldsThePoseUnderJointPd) {
   EXPECT_EQ(m2.step(healthy(5001 * kMs, 1.0)).state, SafetyState::Stand);
 }
 
+TEST(DaemonSafetyMachine, StandUpWaitsForAPolicyThatDoesNotSaturate) {
+  SafetyMachine m(testConfig());
+  SafetyInputs in = healthy(0, 0.2);
+  in.request = SafetyRequest::StandUp;
+  m.step(in);
+  in = healthy(5000 * kMs, 1.0);
+  in.policy_saturated = true;
+  EXPECT_EQ(m.step(in).state, SafetyState::StandUp);
+  EXPECT_EQ(m.output().mode, ActuatorMode::JointPd);
+  EXPECT_DOUBLE_EQ(m.output().q_des[4], 1.0);
+  EXPECT_EQ(m.step(healthy(5001 * kMs, 1.0)).state, SafetyState::Stand);
+  // Once the MPC drives, saturation is the torque clamp's business, not a fault.
+  in = healthy(5002 * kMs, 1.0);
+  in.policy_saturated = true;
+  EXPECT_EQ(m.step(in).state, SafetyState::Stand);
+}
+
 TEST(DaemonSafetyMachine, DampingHasZeroStiffnessAndPositiveDamping) {
   SafetyMachine m(testConfig());
   driveTo(m, SafetyState::Damping);

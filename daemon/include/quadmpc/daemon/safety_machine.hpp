@@ -77,6 +77,11 @@ struct SafetyInputs {
   // False until a policy has arrived. STAND_UP then holds the standing pose under joint PD
   // instead of handing over to an MPC that does not exist (it may still sit down).
   bool policy_available = true;
+  // The policy's torque at this tick hits the torque limit on some joint. STAND_UP does not
+  // hand over to such a policy (it keeps holding the pose and hands over once the policy agrees
+  // with the robot): on this VM, a policy planned through a host stall during the stand-up
+  // once swung both rear hips by a radian in 45 ms after the handover.
+  bool policy_saturated = false;
 };
 
 struct SafetyConfig {
