@@ -178,6 +178,47 @@ TEST(MotorEmulator, TemperaturesFollowTheThermalModel) {
   EXPECT_EQ(hot.output_torque(), 0.0);
 }
 
+TEST(MotorEmulator, SetTemperaturesIsWhatTheFeedbackReportsAndTheModelContinuesFromIt) {
+  MotorEmulatorConfig cfg = config_8009();
+  cfg.can_timeout_s = 0.0;
+  MotorEmulator motor(cfg);
+  CanFrame reply;
+  motor.handle_frame(special(SpecialCommand::kEnable), 0.0, {}, reply);
+  motor.step(0.0, {});
+  // Below the driver's limits (120 and 100 C): a hot reading, no error, still enabled.
+  motor.set_temperatures(90.4, 70.6);
+  ASSERT_TRUE(motor.handle_frame(special(SpecialCommand::kEnable), 0.0, {}, reply));
+  MitFeedback fb = decode(reply);
+  EXPECT_EQ(fb.status, MotorStatus::kEnabled);
+  EXPECT_EQ(fb.rotor_temperature_c, 90);
+  EXPECT_EQ(fb.mos_temperature_c, 71);
+  // Without torque both cool towards ambient with the model's time constant, from there.
+  motor.step(30.0, {});
+  EXPECT_NEAR(motor.rotor_temperature_c(), 25.0 + (90.4 - 25.0) * std::exp(-30.0 / 60.0), 1e-9);
+  EXPECT_NEAR(motor.mos_temperature_c(), 25.0 + (70.6 - 25.0) * std::exp(-30.0 / 60.0), 1e-9);
+  EXPECT_TRUE(motor.enabled());
+
+  // Above a limit the driver's own protection trips at once, and the error holds.
+  MotorEmulator coil(cfg);
+  coil.handle_frame(special(SpecialCommand::kEnable), 0.0, {}, reply);
+  coil.set_temperatures(121.0, 25.0);
+  coil.handle_frame(special(SpecialCommand::kEnable), 0.0, {}, reply);
+  fb = decode(reply);
+  EXPECT_EQ(fb.status, MotorStatus::kCoilOverTemperature);
+  EXPECT_EQ(fb.rotor_temperature_c, 121);
+  EXPECT_EQ(coil.step(0.001, {}), 0.0);
+  MotorEmulator mos(cfg);
+  mos.handle_frame(special(SpecialCommand::kEnable), 0.0, {}, reply);
+  mos.set_temperatures(25.0, 101.0);
+  EXPECT_EQ(mos.status(), MotorStatus::kMosOverTemperature);
+  // The reading saturates at the byte's range rather than wrapping.
+  mos.set_temperatures(300.0, -5.0);
+  mos.handle_frame(special(SpecialCommand::kDisable), 0.0, {}, reply);
+  fb = decode(reply);
+  EXPECT_EQ(fb.rotor_temperature_c, 255);
+  EXPECT_EQ(fb.mos_temperature_c, 0);
+}
+
 TEST(MotorEmulator, HandleAndStepDoNotAllocate) {
   MotorEmulator motor(config_8009());
   DamiaoMitCodec codec(kJ8009);

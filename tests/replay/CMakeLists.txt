@@ -6,6 +6,7 @@ if(TARGET quadmpc-canlog)
     LIBS quadmpc_daemon_app quadmpc::dynamics yaml-cpp LABELS integration TIMEOUT 240 SERIAL)
   target_compile_definitions(replay_test PRIVATE
     QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>"
-    QUADMPC_CANLOG="$<TARGET_FILE:quadmpc-canlog>")
+    QUADMPC_CANLOG="$<TARGET_FILE:quadmpc-canlog>"
+    QUADMPC_REPLAY_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
   add_dependencies(replay_test quadmpcd quadmpc-canlog)
 endif()

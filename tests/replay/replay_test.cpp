@@ -41,6 +41,9 @@ using quadmpc::test::Child;
 namespace fs = std::filesystem;
 
 const char* const kBuses[] = {"FL", "FR", "RL", "RR"};
+// tools/replay/record-fixture runs the daemon with this motor timeout.
+constexpr double kRecordedMotorTimeoutS = 0.2;
+constexpr double kMaxMotorTimeoutS = 1.0;  // safety.motor_timeout_s's range in daemon_config
 
 bool onVcan() {
   const char* t = std::getenv("QUADMPC_REPLAY_TRANSPORT");
@@ -137,6 +140,33 @@ std::vector<Transition> readTransitions(const std::string& log) {
 
 const char* const kStateNames[] = {"OFF", "STAND_UP", "STAND", "LOCOMOTE", "SIT_DOWN", "DAMPING"};
 
+// The shell command that plays `log` onto the replay daemon's buses.
+std::string playerCommand(const fs::path& log) {
+  std::string play;
+  if (onVcan()) {
+    play = "canplayer -I '" + log.string() + "'";
+  } else {
+    play = std::string(QUADMPC_CANLOG) + " replay '" + log.string() + "'";
+  }
+  // Appended piecewise: GCC 12 warns (-Wrestrict, falsely) on " " + std::string inlined here.
+  for (int b = 0; b < 4; ++b) {
+    play += onVcan() ? " " : " --map ";
+    play += busSpec(b);
+    play += '=';
+    play += kBuses[b];
+  }
+  return play;
+}
+
+// How much slower than recorded the player plays (measured on this project's VM). quadmpc-canlog
+// keeps the log's time. The VM's canplayer under TCG, with the replay daemon running on the same
+// emulated CPU, plays 2 s of log in ~7 s on a quiet host (3.5) and in 12-26 s on a loaded one
+// (6-13, with stalls of the whole VM). It cannot be measured before the run: played without
+// the daemon, the same log goes 2-4 times faster.
+double expectedPlaybackStretch() {
+  return onVcan() ? 5.0 : 1.0;
+}
+
 class Replay : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Replay, DecodesEstimatesAndReactsAsExpected) {
@@ -154,11 +184,18 @@ TEST_P(Replay, DecodesEstimatesAndReactsAsExpected) {
            ("file://" + quadmpc::test::source_path("config/dds/loopback.xml")).c_str(), 0);
   ::setenv("ROS_DOMAIN_ID", "11", 1);
   const std::string config = quadmpc::test::source_path("config/q12.yaml");
-  // A 0.2 s motor timeout, as the recording ran with: the VM and a loaded machine are late.
-  std::vector<std::string> argv = {QUADMPCD_PROGRAM, "--config",
-                                   config,           "--replay",
-                                   "--record",       (dir / "out").string(),
-                                   "--set",          "safety.motor_timeout_s=0.2"};
+  // The recording ran with a 0.2 s motor timeout. The daemon's timeout is wall time, and a
+  // stretched playback (the VM's canplayer) stretches the gaps between frames, and the host's
+  // stalls with them: the timeout is 0.2 s of log at the expected pace, within the daemon's
+  // range (1 s at most). That is still shorter than the 0.8 s of log that the motor-timeout
+  // fixture's motor stays silent for, at any pace from 1.25 on.
+  const double motor_timeout_s =
+      std::min(kMaxMotorTimeoutS, kRecordedMotorTimeoutS * expectedPlaybackStretch());
+  std::vector<std::string> argv = {
+      QUADMPCD_PROGRAM, "--config",
+      config,           "--replay",
+      "--record",       (dir / "out").string(),
+      "--set",          "safety.motor_timeout_s=" + std::to_string(motor_timeout_s)};
   for (int b = 0; b < 4; ++b) {
     argv.push_back("--bus");
     argv.push_back(std::string(kBuses[b]) + "=" + busSpec(b));
@@ -171,19 +208,13 @@ TEST_P(Replay, DecodesEstimatesAndReactsAsExpected) {
     std::this_thread::sleep_for(20ms);
   }
 
-  std::string play;
-  if (onVcan()) {
-    play = "canplayer -I '" + log.string() + "'";
-    for (int b = 0; b < 4; ++b) play += " " + busSpec(b) + "=" + kBuses[b];
-  } else {
-    play = std::string(QUADMPC_CANLOG) + " replay '" + log.string() + "'";
-    for (int b = 0; b < 4; ++b) play += " --map " + busSpec(b) + "=" + kBuses[b];
-  }
+  const std::string play = playerCommand(log);
   const auto play_start = std::chrono::steady_clock::now();
   ASSERT_EQ(std::system(play.c_str()), 0) << play;
   const double play_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - play_start).count();
-  std::printf("%s: %.2f s of log played in %.2f s\n", GetParam().c_str(), duration, play_s);
+  std::printf("%s: %.2f s of log played in %.2f s (stretch %.2f; motor timeout %.3f s)\n",
+              GetParam().c_str(), duration, play_s, play_s / duration, motor_timeout_s);
   std::this_thread::sleep_for(300ms);
   daemon.signal(SIGINT);
   ASSERT_EQ(daemon.wait(60s), 0) << daemon.output();
@@ -302,8 +333,27 @@ std::string fixtureTestName(const ::testing::TestParamInfo<std::string>& fixture
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, Replay,
-                         ::testing::Values("trot", "motor-timeout", "motor-error"),
-                         fixtureTestName);
+// Every directory of tests/replay/fixtures with an expect.yaml, in name order: a new fixture
+// is tested without touching this file. The directory comes from the build, not from
+// QUADMPC_SOURCE_DIR: ctest lists the tests by running this binary without its test
+// environment.
+std::vector<std::string> fixtureNames() {
+  std::vector<std::string> names;
+  const fs::path root = QUADMPC_REPLAY_FIXTURES;
+  for (const auto& entry : fs::directory_iterator(root))
+    if (fs::exists(entry.path() / "expect.yaml")) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, Replay, ::testing::ValuesIn(fixtureNames()), fixtureTestName);
+
+// The four recorded so far are all there (a fixture lost from the tree would otherwise go
+// unnoticed: the list above is what is found).
+TEST(ReplayFixtures, TheRecordedFixturesAreFound) {
+  const std::vector<std::string> names = fixtureNames();
+  for (const char* name : {"motor-error", "motor-timeout", "over-temperature", "trot"})
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+}
 
 }  // namespace

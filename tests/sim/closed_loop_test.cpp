@@ -208,6 +208,8 @@ events:
     frame_loss: {bus: RL, probability: 0.5}
   - at: 1.2
     motor_silent: {joint: FL_hip_joint}
+  - at: 1.1
+    motor_heat: {joint: RL_calf_joint, rotor_c: 90}
 )",
                                          config, "inline"));
   enable_all(sim, controller);
@@ -244,6 +246,13 @@ events:
   // The injected error shows in the feedback and stops the motor's torque.
   EXPECT_EQ(controller.feedback("RR_hip_joint").joint.status, can::MotorStatus::kOverCurrent);
   EXPECT_EQ(sim.joint_torques()[config.motors.find_joint("RR_hip_joint")], 0.0);
+  // The heated motor reports its rotor hot, cooling slowly (60 s time constant) from 90 C,
+  // its driver as before (mos_c was left out), and keeps working: 90 C is below its limits.
+  const can::MitFeedback& heated = controller.feedback("RL_calf_joint").joint;
+  EXPECT_GE(heated.rotor_temperature_c, 85);
+  EXPECT_LE(heated.rotor_temperature_c, 90);
+  EXPECT_LT(heated.mos_temperature_c, 40);
+  EXPECT_EQ(heated.status, can::MotorStatus::kEnabled);
   // The silent motor answered nothing after 1.2 s, so its last feedback is from then, and its
   // own CAN timeout (0.1 s) disabled it.
   const int fl_hip = config.motors.find_joint("FL_hip_joint");

@@ -49,11 +49,15 @@ events:
     stop: {}
   - at: 9
     render: {file: late.png, width: 320, azimuth: 90}
+  - at: 10
+    motor_heat: {joint: FL_calf_joint, rotor_c: 90}
+  - at: 11
+    motor_heat: {joint: RR_hip_joint, mos_c: 85.5}
 )",
                                     q12(), "s.yaml");
   EXPECT_EQ(s.name, "all");
   EXPECT_EQ(s.duration, 12.0);
-  ASSERT_EQ(s.events.size(), 10u);
+  ASSERT_EQ(s.events.size(), 12u);
   for (std::size_t i = 1; i < s.events.size(); ++i) EXPECT_LE(s.events[i - 1].at, s.events[i].at);
   const ScenarioEvent& gait = s.events[0];
   EXPECT_EQ(gait.kind, EventKind::kGaitCommand);
@@ -85,6 +89,16 @@ events:
   EXPECT_EQ(s.events[9].view.width, 320);
   EXPECT_EQ(s.events[9].view.height, 480);
   EXPECT_EQ(s.events[9].view.azimuth, 90.0);
+  const ScenarioEvent& rotor = s.events[10];
+  EXPECT_EQ(rotor.kind, EventKind::kMotorHeat);
+  EXPECT_EQ(rotor.motor, static_cast<std::size_t>(q12().motors.find_joint("FL_calf_joint")));
+  EXPECT_EQ(rotor.rotor_c, 90.0);
+  EXPECT_FALSE(rotor.mos_c.has_value());  // unchanged
+  const ScenarioEvent& mos = s.events[11];
+  EXPECT_EQ(mos.kind, EventKind::kMotorHeat);
+  EXPECT_EQ(mos.motor, static_cast<std::size_t>(q12().motors.find_joint("RR_hip_joint")));
+  EXPECT_FALSE(mos.rotor_c.has_value());
+  EXPECT_EQ(mos.mos_c, 85.5);
 }
 
 TEST(SimScenario, ErrorsNameTheEventAndKey) {
@@ -101,6 +115,21 @@ TEST(SimScenario, ErrorsNameTheEventAndKey) {
             std::string::npos);
   EXPECT_NE(error_of("events:\n  - at: 1\n    motor_error: {joint: FL_hip_joint, code: grumpy}\n")
                 .find("code"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - at: 1\n    motor_heat: {joint: tail, rotor_c: 90}\n")
+                .find("events[0].motor_heat.joint: no motor drives 'tail'"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - at: 1\n    motor_heat: {joint: FL_hip_joint, rotor_c: 300}\n")
+                .find("events[0].motor_heat.rotor_c: must be within [0, 255]"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - at: 1\n    motor_heat: {joint: FL_hip_joint, mos_c: -1}\n")
+                .find("events[0].motor_heat.mos_c: must be within [0, 255]"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - at: 1\n    motor_heat: {joint: FL_hip_joint, mos_c: hot}\n")
+                .find("events[0].motor_heat.mos_c: expected a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - at: 1\n    motor_heat: {joint: FL_hip_joint}\n")
+                .find("events[0].motor_heat: expected rotor_c, mos_c or both"),
             std::string::npos);
   EXPECT_NE(error_of("events:\n  - at: 1\n    gait_command: {gait: gallop}\n").find("gallop"),
             std::string::npos);

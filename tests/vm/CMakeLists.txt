@@ -31,11 +31,13 @@ set_tests_properties(can_vm.harness_skips_without_qemu PROPERTIES LABELS unit TI
 # The replay fixtures (tests/replay) through real SocketCAN: inside the VM, quadmpcd --replay
 # listens on vcan0..3 and canplayer plays each recorded log onto them.
 if(TARGET quadmpc-canlog)  # replay_test is defined in tests/replay, after this directory
-  # Up to three attempts inside one boot. The emulated VM (TCG) plays 2 s of log in 5 s on a
-  # quiet host, but in 12-21 s on a stalling one, with gaps over 0.2 s that the daemon rightly
-  # reports as motor timeouts; so this test also carries the label host-timing, which
-  # tools/test runs only with QUADMPC_HOST_TIMING=1. The udp:// variant (tests/replay) runs the
-  # same checks without the VM in every run.
+  # Up to three attempts inside one boot. The emulated VM (TCG) plays 2 s of log in 5-7 s on a
+  # quiet host, but in 12-26 s on a stalling one, with gaps that the daemon reports as motor
+  # timeouts; replay_test gives the daemon a motor timeout of 1 s here (0.2 s of log at the VM's
+  # pace, tests/replay/README.md), which a stall of the whole VM still exceeds at times. So this
+  # test also carries the label host-timing, which tools/test runs only with
+  # QUADMPC_HOST_TIMING=1. The udp:// variant (tests/replay) runs the same checks without the
+  # VM in every run.
   add_test(NAME replay_vm.fixtures_through_vcan_with_canplayer
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm-run --workdir ${CMAKE_CURRENT_BINARY_DIR}/vm-replay
       --timeout 840 -- sh -c

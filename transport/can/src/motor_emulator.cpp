@@ -89,8 +89,7 @@ double MotorEmulator::step(double now_s, const MotorTruth& truth) noexcept {
       config_.ambient_c + config_.mos_heating_c_per_nm2_s * tau2 * config_.thermal_time_constant_s;
   rotor_c_ = rotor_eq + (rotor_c_ - rotor_eq) * decay;
   mos_c_ = mos_eq + (mos_c_ - mos_eq) * decay;
-  if (rotor_c_ > config_.rotor_limit_c) status_ = MotorStatus::kCoilOverTemperature;
-  if (mos_c_ > config_.mos_limit_c) status_ = MotorStatus::kMosOverTemperature;
+  check_temperature_limits();
 
   if (status_ != MotorStatus::kEnabled) {
     output_torque_ = 0.0;
@@ -103,6 +102,18 @@ double MotorEmulator::step(double now_s, const MotorTruth& truth) noexcept {
     next_pd_tick_s_ += period * (std::floor((now_s - next_pd_tick_s_) / period) + 1.0);
   }
   return output_torque_;
+}
+
+void MotorEmulator::check_temperature_limits() noexcept {
+  if (rotor_c_ > config_.rotor_limit_c) status_ = MotorStatus::kCoilOverTemperature;
+  if (mos_c_ > config_.mos_limit_c) status_ = MotorStatus::kMosOverTemperature;
+  if (status_ != MotorStatus::kEnabled) output_torque_ = 0.0;
+}
+
+void MotorEmulator::set_temperatures(double rotor_c, double mos_c) noexcept {
+  rotor_c_ = rotor_c;
+  mos_c_ = mos_c;
+  check_temperature_limits();
 }
 
 void MotorEmulator::inject_error(MotorStatus error) noexcept {

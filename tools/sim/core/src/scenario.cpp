@@ -147,6 +147,14 @@ ScenarioEvent parse_event(const YAML::Node& node, const SimConfig& config, const
     e.kind = EventKind::kMotorError;
     e.motor = motor_index(body, config, inner);
     e.error = error_code(body, inner);
+  } else if (kind == "motor_heat") {
+    e.kind = EventKind::kMotorHeat;
+    e.motor = motor_index(body, config, inner);
+    // The feedback frame carries each temperature as one byte of whole degrees.
+    if (body["rotor_c"].IsDefined())
+      e.rotor_c = number(body, "rotor_c", inner, std::nullopt, 0.0, 255.0);
+    if (body["mos_c"].IsDefined()) e.mos_c = number(body, "mos_c", inner, std::nullopt, 0.0, 255.0);
+    if (!e.rotor_c && !e.mos_c) inner.fail("expected rotor_c, mos_c or both");
   } else if (kind == "frame_loss") {
     e.kind = EventKind::kFrameLoss;
     const std::string bus = text(body, "bus", inner);
@@ -189,7 +197,7 @@ ScenarioEvent parse_event(const YAML::Node& node, const SimConfig& config, const
     e.kind = EventKind::kStop;
   } else {
     inner.fail(
-        "unknown event kind (push, payload, motor_silent, motor_error, frame_loss, "
+        "unknown event kind (push, payload, motor_silent, motor_error, motor_heat, frame_loss, "
         "gait_command, cmd_vel, estop, render, stop)");
   }
   return e;
@@ -260,6 +268,9 @@ void ScenarioRunner::fire(const ScenarioEvent& e, Simulation& sim, CommandSink* 
       break;
     case EventKind::kMotorError:
       sim.inject_motor_error(e.motor, e.error);
+      break;
+    case EventKind::kMotorHeat:
+      sim.set_motor_temperatures(e.motor, e.rotor_c, e.mos_c);
       break;
     case EventKind::kFrameLoss:
       sim.set_frame_loss(e.bus, e.probability);

@@ -328,6 +328,13 @@ void Simulation::inject_motor_error(std::size_t motor, can::MotorStatus error) {
   motors_.at(motor).emulator.inject_error(error);
 }
 
+void Simulation::set_motor_temperatures(std::size_t motor, std::optional<double> rotor_c,
+                                        std::optional<double> mos_c) {
+  can::MotorEmulator& emulator = motors_.at(motor).emulator;
+  emulator.set_temperatures(rotor_c.value_or(emulator.rotor_temperature_c()),
+                            mos_c.value_or(emulator.mos_temperature_c()));
+}
+
 void Simulation::set_frame_loss(std::size_t bus, double probability) {
   if (!(probability >= 0.0 && probability <= 1.0)) {
     throw std::invalid_argument("frame loss probability must be within [0, 1]");

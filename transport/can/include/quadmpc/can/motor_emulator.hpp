@@ -57,6 +57,11 @@ class MotorEmulator {
   // Puts the motor into an error state (over-current, ...) until a clear-error frame arrives.
   void inject_error(MotorStatus error) noexcept;
 
+  // Sets both temperatures (°C), as a motor warmed up elsewhere or a sensor reading high; the
+  // thermal model continues from there. Above the driver's limits it raises its error at once,
+  // as step() would; below them nothing changes but the reading.
+  void set_temperatures(double rotor_c, double mos_c) noexcept;
+
   MotorStatus status() const noexcept { return status_; }
   bool enabled() const noexcept { return status_ == MotorStatus::kEnabled; }
   double output_torque() const noexcept { return output_torque_; }
@@ -68,6 +73,7 @@ class MotorEmulator {
 
  private:
   void check_timeout(double now_s) noexcept;
+  void check_temperature_limits() noexcept;
   double pd_torque(const MotorTruth& truth) const noexcept;
   void make_feedback(const MotorTruth& truth, CanFrame& reply) const noexcept;
 

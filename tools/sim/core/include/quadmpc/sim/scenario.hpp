@@ -29,6 +29,7 @@ enum class EventKind {
   kPayload,      // mass added to the trunk (negative removes)
   kMotorSilent,  // a motor stops answering (silent: false brings it back)
   kMotorError,   // a motor reports an error code until cleared
+  kMotorHeat,    // a motor's temperatures are set (its thermal model continues from there)
   kFrameLoss,    // each frame on a bus is lost with a probability, both ways
   kGaitCommand,  // quadmpc_msgs/GaitCommand on rt/quadmpc/gait_cmd
   kCmdVel,       // geometry_msgs/Twist on rt/cmd_vel
@@ -46,10 +47,12 @@ struct ScenarioEvent {
   double duration = 0.0;
   // payload
   double mass = 0.0;
-  // motor_silent, motor_error
+  // motor_silent, motor_error, motor_heat
   std::size_t motor = 0;  // index into the motor table
   bool silent = true;
   can::MotorStatus error = can::MotorStatus::kOverCurrent;
+  std::optional<double> rotor_c;  // motor_heat, °C; unset: unchanged
+  std::optional<double> mos_c;
   // frame_loss
   std::size_t bus = 0;
   double probability = 0.0;

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -94,6 +95,10 @@ class Simulation {
   // its own CAN timeout disables it.
   void set_motor_silent(std::size_t motor, bool silent);
   void inject_motor_error(std::size_t motor, can::MotorStatus error);
+  // Sets a motor's temperatures (°C; unset: unchanged). Its thermal model continues from there,
+  // and above the emulator's limits the motor raises its over-temperature error.
+  void set_motor_temperatures(std::size_t motor, std::optional<double> rotor_c,
+                              std::optional<double> mos_c);
   void set_frame_loss(std::size_t bus, double probability);  // each way, independently
 
   // Writes every frame received and sent, per bus, to directory/<bus name>.log in candump -l
