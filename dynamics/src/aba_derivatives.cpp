@@ -13,7 +13,7 @@ void computeABADerivatives(const Model& model, Data& data, const Eigen::Ref<cons
                            const Eigen::Ref<const VectorX>& v,
                            const Eigen::Ref<const VectorX>& tau) {
   static const ContactSet kNoContacts{};
-  detail::prepareContactSystem(model, data, q, v, kNoContacts, true);
+  detail::prepareContactSystem(model, data, q, v, kNoContacts, true, &tau);
   detail::solveContactSystem(model, data, tau, kNoContacts);
   detail::accelerationPass(model, data, v, data.ddq, nullptr, true);
   detail::derivativePass(model, data, data.ddq);

@@ -1,6 +1,9 @@
 // Derivatives of contact forward dynamics (see derivatives.hpp for the KKT differentiation).
+#include <algorithm>
+
 #include "contact_system.hpp"
 #include "dense_rows.hpp"
+#include "mass_solves.hpp"
 #include "quadmpc/dynamics/crba.hpp"
 #include "quadmpc/dynamics/derivatives.hpp"
 #include "world_passes.hpp"
@@ -36,7 +39,11 @@ namespace {
 // true acceleration a_p); with r = v - v_p and s = a - a_p of the foot's body:
 //   ∂v/∂q_m = J_m × r,  ∂a/∂q_m = J_m × s - (J_m × v_p) × r,  ∂a/∂v_m = J_m × r + J̇_m,
 // and the point's velocity ṗ = v(p) and classical acceleration a(p) + ω × ṗ follow by the
-// product rule.
+// product rule. With r = (ω - ω_p, ...) and s = (α - α_p, ...) the terms in ω and α of the foot
+// cancel in pairs (dp × ω + ω × dp = 0), which leaves
+//   ∂ṗ/∂q_m = J_m,ang × r(p) + ω_p × dp,   dp = J_m(p) = ∂p/∂q_m,
+// and likewise α_p × dp in the acceleration: a root dof (at rest parent) needs eight cross
+// products, and a translation of the base (J_m,ang = 0) none.
 QUADMPC_SIMD_CLONES
 void contactRowDerivatives(const Model& model, Data& data, const ContactSet& contacts, int c) {
   const PointContact& pc = contacts.contacts[c];
@@ -55,52 +62,60 @@ void contactRowDerivatives(const Model& model, Data& data, const ContactSet& con
   const Vector3 alpha = data.oa_gf[body].tail<3>();
   const Vector3 oa_pt = data.oa_gf[body].head<3>() + g + alpha.cross(p);
   const Vector3 a_pt = oa_pt + omega.cross(v_pt);
-  const Vector3 error = p - pc.reference;
+  // What the local frame's turning multiplies (zero in LocalWorldAligned).
+  const Vector3 turned =
+      local ? Vector3(a_pt + kd * v_pt + kp * (p - pc.reference)) : Vector3::Zero();
   const Matrix3 Rt = oMf.R.transpose();
   auto rows = data.dgamma_dx.middleRows<3>(3 * c);
   rows.setZero();
-  // r and s at p for the body the current dof hangs from; the dofs of one joint share it.
+  // r and s at p for the body the current dof hangs from, and that body's ω_p, α_p; the dofs of
+  // one joint share them.
   int r_body = -2;
-  Vector3 r_pt = v_pt, r_w = omega, s_pt = oa_pt, s_w = alpha;
+  bool at_rest = true;  // the parent is the world
+  Vector3 r_pt = v_pt, r_w = omega, s_pt = oa_pt, w_p = Vector3::Zero(), al_p = Vector3::Zero();
   for (int m = model.lastDofOnPath(body); m >= 0; m = model.dof_parent[m]) {
     const int parent = model.bodies[model.dof_body[m]].parent;
     if (parent != r_body) {  // a root dof hangs from the world, at rest: r = v, s = a
       r_body = parent;
+      at_rest = parent < 0;
       r_pt = v_pt;
       r_w = omega;
       s_pt = oa_pt;
-      s_w = alpha;
-      if (parent >= 0) {
+      if (!at_rest) {
         const Motion& vp = data.ov[parent];
         const Motion& ap = data.oa_gf[parent];
-        r_w -= vp.tail<3>();
-        r_pt -= vp.head<3>() + vp.tail<3>().cross(p);
-        s_w -= ap.tail<3>();
-        s_pt -= ap.head<3>() + g + ap.tail<3>().cross(p);
+        w_p = vp.tail<3>();
+        al_p = ap.tail<3>();
+        r_w -= w_p;
+        r_pt -= vp.head<3>() + w_p.cross(p);
+        s_pt -= ap.head<3>() + g + al_p.cross(p);
       }
     }
     const Vector3 jw = data.J.col(m).tail<3>();
-    const Vector3 dp = data.J.col(m).head<3>() + jw.cross(p);  // J_m at p: ∂p/∂q_m
-    // ∂v/∂q_m = J_m × r and the linear part of ∂a/∂q_m, at p; W = J_m × v_p is data.dW.
-    const Vector3 dv_pt = jw.cross(r_pt) + dp.cross(r_w), dv_w = jw.cross(r_w);
-    Vector3 da_pt = jw.cross(s_pt) + dp.cross(s_w);
-    if (parent >= 0) {
-      const Vector3 W_w = data.dW.col(m).tail<3>();
-      const Vector3 W_pt = data.dW.col(m).head<3>() + W_w.cross(p);
-      da_pt -= W_w.cross(r_pt) + W_pt.cross(r_w);
-    }
-    const Vector3 w_dp = omega.cross(dp);
-    const Vector3 dpoint_vel = dv_pt + w_dp;  // ∂ṗ/∂q_m
-    // ∂(a(p) + ω × ṗ)/∂q_m: the shift of a moves with p too (α × ∂p), ω and ṗ change.
-    Vector3 col_q = da_pt + alpha.cross(dp) + dv_w.cross(v_pt) + omega.cross(dpoint_vel);
-    // ∂/∂v_m: J̇_m at p plus ∂v/∂v_m = J_m, through a(p), ω × ṗ.
     const Vector3 dJw = data.dJ.col(m).tail<3>();
-    Vector3 col_v = dv_pt + data.dJ.col(m).head<3>() + dJw.cross(p) + jw.cross(v_pt) + w_dp;
-    col_q += kd * dpoint_vel + kp * dp;
-    col_v += kd * dp;
+    Vector3 col_q, col_v;
+    if (at_rest && jw.isZero(0.0)) {
+      // A translation of the whole robot: the point moves along dp and nothing else changes.
+      const Vector3 dp = data.J.col(m).head<3>();
+      col_q = kp * dp;
+      col_v = data.dJ.col(m).head<3>() + dJw.cross(p) + kd * dp;
+    } else {
+      const Vector3 dp = data.J.col(m).head<3>() + jw.cross(p);  // J_m at p: ∂p/∂q_m
+      Vector3 dvel = jw.cross(r_pt);                             // ∂ṗ/∂q_m
+      const Vector3 dv_w = jw.cross(r_w);                        // ∂ω/∂q_m
+      col_q = jw.cross(s_pt);
+      if (!at_rest) {
+        // W = J_m × v_p is data.dW.
+        const Vector3 W_w = data.dW.col(m).tail<3>();
+        const Vector3 W_pt = data.dW.col(m).head<3>() + W_w.cross(p);
+        dvel += w_p.cross(dp);
+        col_q += al_p.cross(dp) - W_w.cross(r_pt) - W_pt.cross(r_w);
+      }
+      // ∂(a(p) + ω × ṗ)/∂q_m, and ∂/∂v_m: J̇_m at p plus ∂v/∂v_m = J_m, through a(p), ω × ṗ.
+      col_q += dv_w.cross(v_pt) + omega.cross(dvel) + kd * dvel + kp * dp - jw.cross(turned);
+      col_v = dvel + data.dJ.col(m).head<3>() + dJw.cross(p) + jw.cross(v_pt) + kd * dp;
+    }
     if (local) {
-      // The frame's axes turn with J_m too: -ω_m × (the world-axes vector), then Rᵀ.
-      col_q -= jw.cross(a_pt + kd * v_pt + kp * error);
       col_q = Rt * col_q;
       col_v = Rt * col_v;
     }
@@ -109,20 +124,29 @@ void contactRowDerivatives(const Model& model, Data& data, const ContactSet& con
   }
 }
 
-// Y += Jc·Z over the rows of each contact, touching only the dofs on its foot's path.
+// L ← -(G + Jc·Z), G the derivative rows of the contact constraint: each contact row sees only
+// the dofs on its foot's path, walked in runs; the first run starts from G's row, the last one
+// applies the sign.
 QUADMPC_SIMD_CLONES
-void applyContactJacobian(const Model& model, const Data& data, const ContactSet& contacts,
-                          const RowMatrixX& Z, Eigen::Ref<RowMatrixX> Y) {
-  const Eigen::Index jld = data.Jc.outerStride(), zld = Z.outerStride();
+void negatedConstraintRows(const Model& model, const Data& data, const ContactSet& contacts,
+                           const RowMatrixX& G, const RowMatrixX& Z, Eigen::Ref<RowMatrixX> L) {
+  const Eigen::Index jld = data.Jc.outerStride(), zld = Z.outerStride(), n = L.cols();
+  const int* parent = model.dof_parent.data();
+  const int* run_start = data.dof_run_start.data();
   for (int c = 0; c < contacts.count; ++c) {
-    const int body = model.frames[contacts.contacts[c].frame].body;
-    const int* parent = model.dof_parent.data();
-    for (int hi = model.lastDofOnPath(body), lo; hi >= 0; hi = parent[lo]) {
-      lo = detail::runStart(parent, hi);
-      for (int r = 3 * c; r < 3 * c + 3; ++r) {
+    const int last = model.lastDofOnPath(model.frames[contacts.contacts[c].frame].body);
+    for (int r = 3 * c; r < 3 * c + 3; ++r) {
+      double* y = L.data() + r * L.outerStride();
+      const double* y0 = G.data() + r * G.outerStride();
+      if (last < 0) {  // a contact on a body no dof moves
+        for (Eigen::Index j = 0; j < n; ++j) y[j] = -y0[j];
+        continue;
+      }
+      for (int hi = last, lo; hi >= 0; hi = parent[lo], y0 = y) {
+        lo = run_start[hi];
         const detail::RowRun path{Z.data() + lo * zld, zld, data.Jc.data() + lo * jld + r, jld,
                                   hi - lo + 1};
-        detail::combineRows<true>(Y.data() + r * Y.outerStride(), path, Y.cols());
+        detail::combineRowsFrom<true>(y, y0, path, n, parent[lo] < 0 ? -1.0 : 1.0);
       }
     }
   }
@@ -134,47 +158,65 @@ namespace detail {
 
 QUADMPC_SIMD_CLONES
 void correctWorldAlignedForces(const Model& model, Data& data, const ContactSet& contacts) {
-  if (contacts.frame == ReferenceFrame::Local) return;
+  if (contacts.frame == ReferenceFrame::Local || contacts.count == 0) return;
   // λ keeps its world direction while the bodies turn: remove the turning the RNEA derivatives
-  // assumed, -Jcᵀ·[λ]×·J_ang per contact.
-  // Row by row of dtau_dx along the foot's path, with the turned directions λ × J_m,ang of the
-  // path's columns kept in the scratch data.dpoint (3 doubles per dof).
+  // assumed, -Jcᵀ·[λ]×·J_ang per contact. The turned directions λ_c × J_m,ang go to the rows
+  // of data.force_turn, zero off each foot's path; then each row k of dtau_dx takes one sweep
+  // over the contacts whose path holds k, with the coefficients Jc(·, k) (zero for a contact in
+  // between whose path does not: Jc is zero off the paths).
+  const int nv = model.nv, nr = contacts.rows();
   const int* parent = model.dof_parent.data();
   const Eigen::Index jld = data.Jc.outerStride(), dld = data.dtau_dx.outerStride();
-  double* turn = data.dpoint.data();
+  const Eigen::Index tld = data.force_turn.outerStride();
+  double* turn = data.force_turn.data();
+  data.force_turn.topRows(nr).leftCols(nv).setZero();
   for (int c = 0; c < contacts.count; ++c) {
     const int last = model.lastDofOnPath(model.frames[contacts.contacts[c].frame].body);
     const Vector3 lambda = data.lambda.segment<3>(3 * c);
+    double* rows = turn + 3 * c * tld;
     for (int m = last; m >= 0; m = parent[m]) {
-      Eigen::Map<Vector3>(turn + 3 * m) = lambda.cross(data.J.col(m).tail<3>());
+      const Vector3 t = lambda.cross(data.J.col(m).tail<3>());
+      rows[m] = t.x();
+      rows[tld + m] = t.y();
+      rows[2 * tld + m] = t.z();
     }
-    for (int k = last; k >= 0; k = parent[k]) {
-      const double* jc = data.Jc.data() + k * jld + 3 * c;
-      const double j0 = jc[0], j1 = jc[1], j2 = jc[2];
-      double* row = data.dtau_dx.data() + k * dld;
-      for (int m = last; m >= 0; m = parent[m]) {
-        const double* t = turn + 3 * m;
-        row[m] -= j0 * t[0] + j1 * t[1] + j2 * t[2];
+  }
+  // The sweeps run over whole packs of four: past column nv they read force_turn's zero
+  // padding and leave the ∂v half of dtau_dx unchanged, which spares the column-by-column tail.
+  const Eigen::Index width = std::min<Eigen::Index>((nv + 3) / 4 * 4, 2 * nv);
+  int feet[kMaxContacts];
+  for (int c = 0; c < contacts.count; ++c) feet[c] = model.frames[contacts.contacts[c].frame].body;
+  for (int k = 0; k < nv; ++k) {
+    const int owner = model.dof_body[k], owner_end = model.bodies[owner].subtree_end;
+    int first = -1, last = -1;
+    for (int c = 0; c < contacts.count; ++c) {
+      if (owner <= feet[c] && feet[c] < owner_end) {  // k moves the foot
+        if (first < 0) first = c;
+        last = c;
       }
     }
+    if (first < 0) continue;
+    const detail::RowRun directions{turn + 3 * first * tld, tld,
+                                    data.Jc.data() + k * jld + 3 * first, 1,
+                                    3 * (last - first + 1)};
+    detail::combineRows(data.dtau_dx.data() + k * dld, directions, width);
   }
 }
 
 void solveContactDerivative(const Model& model, Data& data, const ContactSet& contacts) {
   // With R1 = -∂ID and R2 = -∂α: Z = M⁻¹·R1, Y = (J·M⁻¹·Jᵀ)⁻¹·(J·Z - R2), ∂a = Z - M⁻¹·Jᵀ·Y,
-  // ∂λ = -Y. Everything is row-major, so each step is a sweep of row combinations (dense_rows), and
-  // J is applied through its branch sparsity (a foot row only sees the base and its own leg).
+  // ∂λ = -Y. Everything is row-major, so each step is a sweep of row combinations (dense_rows),
+  // and J is applied through its branch sparsity (a foot row only sees the base and its own
+  // leg). The signs ride on the sweeps: ∂λ = (J·M⁻¹·Jᵀ)⁻¹·(-(∂α + J·Z)), ∂a = Z + M⁻¹·Jᵀ·∂λ, and
+  // the right-hand sides are read in place (data.dtau_dx and data.dgamma_dx are kept).
   const int nr = contacts.rows();
   RowMatrixX& Z = data.ddq_dx;
-  Z = -data.dtau_dx;
-  solveMassMatrixRows(model, data, Z);
+  solveMassMatrixRowsNegated(model, data, data.dtau_dx, Z);
   if (nr == 0) return;
-  auto Y = data.dlambda_dx.topRows(nr);
-  Y = data.dgamma_dx.topRows(nr);
-  applyContactJacobian(model, data, contacts, Z, Y);
-  choleskySolveRows(data.JMinvJt_llt.matrixLLT(), Y);
-  detail::subtractProductRows(data.MinvJcT.leftCols(nr), Y, Z);
-  Y = -Y;
+  auto dlambda = data.dlambda_dx.topRows(nr);
+  negatedConstraintRows(model, data, contacts, data.dgamma_dx, Z, dlambda);
+  choleskySolveRows(data.JMinvJt_chol, dlambda);
+  detail::addProductRows(data.MinvJcT.leftCols(nr), dlambda, Z);
 }
 
 }  // namespace detail
@@ -186,7 +228,7 @@ void computeContactDynamicsDerivatives(const Model& model, Data& data,
                                        const ContactSet& contacts, int first_tau_column) {
   const int nr = contacts.rows();
   const int nt = model.nv - first_tau_column;  // the ∂/∂τ columns asked for
-  detail::prepareContactSystem(model, data, q, v, contacts, true);
+  detail::prepareContactSystem(model, data, q, v, contacts, true, &tau);
   detail::solveContactSystem(model, data, tau, contacts);
   detail::contactWrenches(model, data, contacts);
   // ∂(RNEA - Jᵀλ) with λ riding on the bodies, at the solution acceleration; the composites
@@ -196,17 +238,16 @@ void computeContactDynamicsDerivatives(const Model& model, Data& data,
   detail::correctWorldAlignedForces(model, data, contacts);
   for (int c = 0; c < contacts.count; ++c) contactRowDerivatives(model, data, contacts, c);
   detail::solveContactDerivative(model, data, contacts);
-  // ∂/∂τ: R1 = I, R2 = 0, for the columns from first_tau_column on.
+  // ∂/∂τ: R1 = I, R2 = 0, for the columns from first_tau_column on (signs as above).
   auto Zt = data.ddq_dtau.rightCols(nt);
   Zt.setZero();
-  Zt.bottomRows(nt).setIdentity();
+  for (int k = 0; k < nt; ++k) Zt(first_tau_column + k, k) = 1.0;  // [0; I]
   solveMassMatrixRows(model, data, Zt);
   if (nr == 0) return;
-  auto Yt = data.dlambda_dtau.topRightCorner(nr, nt);
-  Yt = data.MinvJcT.bottomLeftCorner(nt, nr).transpose();
-  detail::choleskySolveRows(data.JMinvJt_llt.matrixLLT(), Yt);
-  detail::subtractProductRows(data.MinvJcT.leftCols(nr), Yt, Zt);
-  Yt = -Yt;
+  auto dlambda_t = data.dlambda_dtau.topRightCorner(nr, nt);
+  dlambda_t = -data.MinvJcT.bottomLeftCorner(nt, nr).transpose();
+  detail::choleskySolveRows(data.JMinvJt_chol, dlambda_t);
+  detail::addProductRows(data.MinvJcT.leftCols(nr), dlambda_t, Zt);
 }
 
 }  // namespace quadmpc::dynamics

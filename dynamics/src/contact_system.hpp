@@ -6,10 +6,12 @@ namespace quadmpc::dynamics::detail {
 
 // World-frame kinematics, M (LTDL-factorized), h (data.nle), contact Jacobian rows data.Jc,
 // M⁻¹·Jcᵀ, the Cholesky of J·M⁻¹·Jᵀ and the drift γ. with_derivative_terms prepares what
-// the derivative pass needs as well.
+// the derivative pass needs as well. Given τ, the free acceleration M⁻¹·(τ - h) (data.a_free)
+// comes out of the same solve; solveContactSystem must then be called with that τ.
 void prepareContactSystem(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q,
                           const Eigen::Ref<const VectorX>& v, const ContactSet& contacts,
-                          bool with_derivative_terms);
+                          bool with_derivative_terms,
+                          const Eigen::Ref<const VectorX>* tau = nullptr);
 
 // a (data.ddq) and λ (data.lambda) from a prepared system and τ.
 void solveContactSystem(const Model& model, Data& data, const Eigen::Ref<const VectorX>& tau,

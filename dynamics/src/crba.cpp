@@ -1,6 +1,7 @@
 #include "quadmpc/dynamics/crba.hpp"
 
 #include "dense_rows.hpp"
+#include "mass_solves.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
 #include "world_passes.hpp"
 
@@ -63,32 +64,56 @@ void solveMassMatrix(const Model& model, const Data& data, Eigen::Ref<MatrixX> x
   }
 }
 
-QUADMPC_SIMD_CLONES
-void solveMassMatrixRows(const Model& model, const Data& data, Eigen::Ref<RowMatrixX> x) {
-  // Each row is finished in one sweep (dense_rows.hpp). For Lᵀ, the rows coupled to dof i are
-  // its descendants, the contiguous range after it, with the coefficients D_c·L(c, i) that the
-  // factorization leaves in row i of the upper triangle; the rows then hold D⁻¹·L⁻ᵀ·x. For L,
-  // they are its ancestors, a few contiguous runs along the dof_parent walk.
+namespace {
+
+// x ← M⁻¹·(±rhs), rows finished in one sweep each (dense_rows.hpp); rhs may be x itself. For
+// Lᵀ, the rows coupled to dof i are its descendants, the contiguous range after it, with the
+// coefficients D_c·L(c, i) that the factorization leaves in row i of the upper triangle; the
+// rows then hold D⁻¹·L⁻ᵀ·x. For L, they are its ancestors, a few contiguous runs along the
+// dof_parent walk. The sign is folded into the first pass's scale: -(rhs + Σ)/D.
+template <bool kNegate>
+QUADMPC_INLINE void massSolveRows(const Model& model, const Data& data, const double* rhs,
+                                  Eigen::Index rhs_ld, double* rows, Eigen::Index ld,
+                                  Eigen::Index k) {
   const MatrixX& H = data.Mfactor;
   const int* parent = model.dof_parent.data();
   const int* subtree_end = data.dof_subtree_end.data();
+  const int* run_start = data.dof_run_start.data();
   const int n = model.nv;
-  const Eigen::Index k = x.cols(), ld = x.outerStride();
   const double* h = H.data();  // column-major: H(i, j) = h[j·hld + i]
   const Eigen::Index hld = H.outerStride();
-  double* rows = x.data();
-  for (int i = n - 1; i >= 0; --i) {  // Lᵀ·y = x, kept as D⁻¹·y
-    const detail::RowRun descendants{rows + (i + 1) * ld, ld, h + (i + 1) * hld + i, hld,
-                                     subtree_end[i] - i - 1};
-    detail::combineRows(rows + i * ld, descendants, k, 1.0 / h[i * hld + i]);
-  }
-  for (int i = 0; i < n; ++i) {  // L·x = z
-    for (int hi = parent[i], lo; hi >= 0; hi = parent[lo]) {
-      lo = detail::runStart(parent, hi);
-      const detail::RowRun ancestors{rows + lo * ld, ld, h + lo * hld + i, hld, hi - lo + 1};
-      detail::combineRows(rows + i * ld, ancestors, k);
+  // Columns are independent: the whole solve runs per column block.
+  detail::forEachColumnBlock(k, [&]<int P>(Eigen::Index j) QUADMPC_INLINE_LAMBDA {
+    for (int i = n - 1; i >= 0; --i) {  // Lᵀ·y = x, kept as D⁻¹·y
+      const detail::RowRun descendants{rows + (i + 1) * ld, ld, h + (i + 1) * hld + i, hld,
+                                       subtree_end[i] - i - 1};
+      const double inv_d = 1.0 / h[i * hld + i];
+      detail::combineBlock<P, kNegate>(rows + i * ld, rhs + i * rhs_ld, descendants, j,
+                                       kNegate ? -inv_d : inv_d);
     }
-  }
+    for (int i = 0; i < n; ++i) {  // L·x = z
+      for (int hi = parent[i], lo; hi >= 0; hi = parent[lo]) {
+        lo = run_start[hi];
+        const detail::RowRun ancestors{rows + lo * ld, ld, h + lo * hld + i, hld, hi - lo + 1};
+        detail::combineBlock<P, false>(rows + i * ld, rows + i * ld, ancestors, j, 1.0);
+      }
+    }
+  });
+}
+
+}  // namespace
+
+QUADMPC_SIMD_CLONES
+void solveMassMatrixRows(const Model& model, const Data& data, Eigen::Ref<RowMatrixX> x) {
+  massSolveRows<false>(model, data, x.data(), x.outerStride(), x.data(), x.outerStride(), x.cols());
+}
+
+QUADMPC_SIMD_CLONES
+void detail::solveMassMatrixRowsNegated(const Model& model, const Data& data,
+                                        const Eigen::Ref<const RowMatrixX>& rhs,
+                                        Eigen::Ref<RowMatrixX> x) {
+  massSolveRows<true>(model, data, rhs.data(), rhs.outerStride(), x.data(), x.outerStride(),
+                      x.cols());
 }
 
 const MatrixX& computeMinverse(const Model& model, Data& data) {

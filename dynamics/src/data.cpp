@@ -29,6 +29,11 @@ Data::Data(const Model& model) {
     const int p = model.dof_parent[k];
     if (p >= 0) dof_subtree_end[p] = std::max(dof_subtree_end[p], dof_subtree_end[k]);
   }
+  dof_run_start.resize(nv);
+  for (int k = 0; k < nv; ++k) {
+    const int p = model.dof_parent[k];
+    dof_run_start[k] = p >= 0 && p == k - 1 ? dof_run_start[p] : k;
+  }
   Ycrb.assign(nb, Matrix6::Zero());
   Ia.assign(nb, Matrix6::Zero());
   pa.assign(nb, Force::Zero());
@@ -54,6 +59,7 @@ Data::Data(const Model& model) {
   dlambda_dtau = RowMatrixX::Zero(nc, nv);
   dgamma_dx = RowMatrixX::Zero(nc, 2 * nv);
   dpoint = RowMatrixX::Zero(3, 2 * nv);
+  force_turn = RowMatrixX::Zero(nc, (nv + 3) / 4 * 4);  // zero padding to whole packs
   fext.assign(nb, Force::Zero());
   Jcom = Matrix3X::Zero(3, nv);
   subtree_mass.assign(nb, 0.0);
@@ -62,6 +68,7 @@ Data::Data(const Model& model) {
   MinvJcT = RowMatrixX::Zero(nv, nc);
   gamma = ContactVector::Zero(0);
   JMinvJt = ContactMatrix::Zero(0, 0);
+  JMinvJt_chol = ContactMatrix::Zero(0, 0);
   lambda = ContactVector::Zero(0);
   a_free = VectorX::Zero(nv);
   tmp_nv = VectorX::Zero(nv);

@@ -27,84 +27,132 @@ struct RowRun {
   int count;
 };
 
-// Columns [j, j + 4·P) of y ← (y ∓ Σ a_k·x_k)·scale.
+// Columns [j, j + 4·P) of y ← (y0 ∓ Σ a_k·x_k)·scale. y0 may be y; nothing is stored before
+// every source is read.
 template <int P, bool kAdd>
-QUADMPC_INLINE void combinePacks(double* __restrict y, const RowRun& s, Eigen::Index j,
-                                 double scale) {
-  Pack acc[P];
-  for (int p = 0; p < P; ++p) acc[p] = *reinterpret_cast<const PackU*>(y + j + 4 * p);
-  const double* __restrict x = s.x + j;
-  const double* a = s.a;
-  for (int k = 0; k < s.count; ++k, x += s.x_stride, a += s.a_stride) {
-    const double a0 = *a;
-    const Pack ak = {a0, a0, a0, a0};
-    for (int p = 0; p < P; ++p) {
-      const Pack xk = *reinterpret_cast<const PackU*>(x + 4 * p);
-      if constexpr (kAdd) {
-        acc[p] += ak * xk;
-      } else {
-        acc[p] -= ak * xk;
-      }
+QUADMPC_INLINE void accumulatePacks(Pack (&acc)[P], double a, const double* x) {
+  const Pack ak = {a, a, a, a};
+  for (int p = 0; p < P; ++p) {
+    const Pack xk = *reinterpret_cast<const PackU*>(x + 4 * p);
+    if constexpr (kAdd) {
+      acc[p] += ak * xk;
+    } else {
+      acc[p] -= ak * xk;
     }
   }
+}
+
+// Columns [j, j + 4·P) of y ← (y0 ∓ Σ a_k·x_k)·scale. y0 may be y; nothing is stored before
+// every source is read. Sources go two at a time, which halves the loop's bookkeeping per
+// source (the second is addressed off the first); the order of the sums is unchanged.
+template <int P, bool kAdd>
+QUADMPC_INLINE void combinePacks(double* y, const double* y0, const RowRun& s, Eigen::Index j,
+                                 double scale) {
+  Pack acc[P];
+  for (int p = 0; p < P; ++p) acc[p] = *reinterpret_cast<const PackU*>(y0 + j + 4 * p);
+  const double* __restrict x = s.x + j;
+  const double* a = s.a;
+  const Eigen::Index xs = s.x_stride, as = s.a_stride;
+  int k = 0;
+  for (; k + 2 <= s.count; k += 2, x += 2 * xs, a += 2 * as) {
+    accumulatePacks<P, kAdd>(acc, a[0], x);
+    accumulatePacks<P, kAdd>(acc, a[as], x + xs);
+  }
+  if (k < s.count) accumulatePacks<P, kAdd>(acc, a[0], x);
   const Pack sc = {scale, scale, scale, scale};
   for (int p = 0; p < P; ++p) *reinterpret_cast<PackU*>(y + j + 4 * p) = acc[p] * sc;
 }
 
-// y[0, n) ← (y - Σ a_k·x_k)·scale (kAdd: y + Σ). No source may overlap y.
-template <bool kAdd = false>
-QUADMPC_INLINE void combineRows(double* __restrict y, const RowRun& s, Eigen::Index n,
-                                double scale = 1.0) {
-  // Sixteen columns at most per sweep: four accumulators are eight SSE2 registers in the
-  // baseline build, which has sixteen; more would spill there. The rest of a row goes in one
-  // sweep of up to twelve columns, then one by one.
+// Column j alone of y ← (y0 ∓ Σ a_k·x_k)·scale.
+template <bool kAdd>
+QUADMPC_INLINE void combineColumn(double* y, const double* y0, const RowRun& s, Eigen::Index j,
+                                  double scale) {
+  double acc = y0[j];
+  const double* x = s.x + j;
+  const double* a = s.a;
+  for (int k = 0; k < s.count; ++k, x += s.x_stride, a += s.a_stride) {
+    if constexpr (kAdd) {
+      acc += *a * *x;
+    } else {
+      acc -= *a * *x;
+    }
+  }
+  y[j] = acc * scale;
+}
+
+// One block of a sweep: columns [j, j + 4·P), or column j alone for P = 0.
+template <int P, bool kAdd>
+QUADMPC_INLINE void combineBlock(double* y, const double* y0, const RowRun& s, Eigen::Index j,
+                                 double scale) {
+  if constexpr (P == 0) {
+    combineColumn<kAdd>(y, y0, s, j, scale);
+  } else {
+    combinePacks<P, kAdd>(y, y0, s, j, scale);
+  }
+}
+
+// The column blocks rows of n doubles are swept in, body.template operator()<P>(j) for each:
+// twenty-four columns (P = 6) while they last, one block of four to twenty, then single
+// columns (P = 0). Six accumulators are twelve of the baseline build's sixteen SSE2 registers
+// (three of AVX's sixteen in the x86-64-v3 clones), so nothing spills in either; a row of
+// 2·nv = 36 takes two blocks. Algorithms that sweep many rows of the same width put this loop
+// outside theirs, so that their sweeps see a block width known at compile time: the per-sweep
+// bookkeeping is then a few instructions, not a dispatch over widths.
+template <class Body>
+QUADMPC_INLINE void forEachColumnBlock(Eigen::Index n, Body&& body) {
   Eigen::Index j = 0;
-  for (; j + 16 <= n; j += 16) combinePacks<4, kAdd>(y, s, j, scale);
+  for (; j + 24 <= n; j += 24) body.template operator()<6>(j);
   switch ((n - j) / 4) {
+    case 5:
+      body.template operator()<5>(j);
+      j += 20;
+      break;
+    case 4:
+      body.template operator()<4>(j);
+      j += 16;
+      break;
     case 3:
-      combinePacks<3, kAdd>(y, s, j, scale);
+      body.template operator()<3>(j);
       j += 12;
       break;
     case 2:
-      combinePacks<2, kAdd>(y, s, j, scale);
+      body.template operator()<2>(j);
       j += 8;
       break;
     case 1:
-      combinePacks<1, kAdd>(y, s, j, scale);
+      body.template operator()<1>(j);
       j += 4;
       break;
     default:
       break;
   }
-  for (; j < n; ++j) {
-    double acc = y[j];
-    const double* x = s.x + j;
-    const double* a = s.a;
-    for (int k = 0; k < s.count; ++k, x += s.x_stride, a += s.a_stride) {
-      if constexpr (kAdd) {
-        acc += *a * *x;
-      } else {
-        acc -= *a * *x;
-      }
-    }
-    y[j] = acc * scale;
-  }
+  for (; j < n; ++j) body.template operator()<0>(j);
 }
 
-// The dof_parent walk from a dof to the root, in runs of consecutive dofs [lo, hi] (a
-// quadruped's foot has two: its leg, then the base):
-//   for (int hi = last, lo; hi >= 0; hi = parent[lo]) { lo = runStart(parent, hi); ... }
-QUADMPC_INLINE int runStart(const int* parent, int hi) {
-  int lo = hi;
-  while (lo > 0 && parent[lo] == lo - 1) --lo;
-  return lo;
+// y[0, n) ← (y0 - Σ a_k·x_k)·scale (kAdd: y0 + Σ), out of place: y0 is the target's starting
+// value (it may be y itself). No source may overlap y.
+template <bool kAdd = false>
+QUADMPC_INLINE void combineRowsFrom(double* y, const double* y0, const RowRun& s, Eigen::Index n,
+                                    double scale = 1.0) {
+  forEachColumnBlock(n, [&]<int P>(Eigen::Index j)
+                            QUADMPC_INLINE_LAMBDA { combineBlock<P, kAdd>(y, y0, s, j, scale); });
 }
+
+// y[0, n) ← (y - Σ a_k·x_k)·scale (kAdd: y + Σ), in place. No source may overlap y.
+template <bool kAdd = false>
+QUADMPC_INLINE void combineRows(double* y, const RowRun& s, Eigen::Index n, double scale = 1.0) {
+  combineRowsFrom<kAdd>(y, y, s, n, scale);
+}
+
+// A = L·Lᵀ in place: L into A's lower triangle (the strict upper one is left as it was). False
+// when A is not positive definite (a pivot ≤ 0), as Eigen's LLT reports it.
+bool choleskyFactorize(ContactMatrix& A);
 
 // Y ← (L·Lᵀ)⁻¹·Y where L is the lower triangle of the packed Cholesky factor LLT.
 void choleskySolveRows(const ContactMatrix& LLT, Eigen::Ref<RowMatrixX> Y);
 
-// Z ← Z - A·Y for a row-major A (Z.rows() x Y.rows()); Y must not overlap Z.
-void subtractProductRows(const Eigen::Ref<const RowMatrixX>& A,
-                         const Eigen::Ref<const RowMatrixX>& Y, Eigen::Ref<RowMatrixX> Z);
+// Z ← Z + A·Y for a row-major A (Z.rows() x Y.rows()); Y must not overlap Z.
+void addProductRows(const Eigen::Ref<const RowMatrixX>& A, const Eigen::Ref<const RowMatrixX>& Y,
+                    Eigen::Ref<RowMatrixX> Z);
 
 }  // namespace quadmpc::dynamics::detail

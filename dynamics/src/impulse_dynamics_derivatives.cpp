@@ -41,7 +41,7 @@ void computeImpulseDynamicsDerivatives(const Model& model, Data& data,
   // ∂/∂v⁻ from the closed forms.
   auto dlambda_dv = data.dlambda_dx.topRightCorner(nr, nv);
   dlambda_dv = -(1.0 + restitution) * data.Jc.topRows(nr);
-  detail::choleskySolveRows(data.JMinvJt_llt.matrixLLT(), dlambda_dv);
+  detail::choleskySolveRows(data.JMinvJt_chol, dlambda_dv);
   auto dvplus_dv = data.ddq_dx.rightCols(nv);
   dvplus_dv.setIdentity();
   dvplus_dv.noalias() += data.MinvJcT.leftCols(nr) * dlambda_dv;

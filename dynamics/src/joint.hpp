@@ -1,6 +1,7 @@
 #pragma once
 // Per-joint kinematics shared by the algorithms (internal to dynamics/).
 #include "quadmpc/dynamics/model.hpp"
+#include "simd_clones.hpp"
 
 namespace quadmpc::dynamics::detail {
 
@@ -15,8 +16,10 @@ inline Motion subspace(const Body& b) {
   return s;
 }
 
-// The body's placement in its parent (or in the world for the root) at configuration q.
-inline SE3 jointPlacement(const Body& b, const Eigen::Ref<const VectorX>& q) {
+// The body's placement in its parent (or in the world for the root) at configuration q. Always
+// inlined: the world passes are built per SIMD target (simd_clones.hpp), and an out-of-line
+// copy would run the baseline build in all of them.
+QUADMPC_INLINE SE3 jointPlacement(const Body& b, const Eigen::Ref<const VectorX>& q) {
   switch (b.joint_type) {
     case JointType::FreeFlyer: {
       const Eigen::Quaterniond quat(q[b.idx_q + 6], q[b.idx_q + 3], q[b.idx_q + 4], q[b.idx_q + 5]);

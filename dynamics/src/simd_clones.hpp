@@ -19,6 +19,8 @@
 
 #if defined(__GNUC__)
 #define QUADMPC_INLINE [[gnu::always_inline]] inline
+#define QUADMPC_INLINE_LAMBDA __attribute__((always_inline))  // after a lambda's parameters
 #else
 #define QUADMPC_INLINE inline
+#define QUADMPC_INLINE_LAMBDA
 #endif

@@ -39,7 +39,8 @@ QUADMPC_INLINE void worldInertiaTerms(const Inertia& inertia, const SE3& oMi, co
   Force h;
   h.head<3>() = m * (v_lin - c.cross(omega));
   h.tail<3>() = Ic * omega + c.cross(h.head<3>());
-  bias = crossForce(v, h);
+  bias.head<3>() = omega.cross(h.head<3>());  // v ×* h, spelled out so that it inlines here
+  bias.tail<3>() = omega.cross(h.tail<3>()) + v_lin.cross(h.head<3>());
   if (!with_derivative_terms) return;
   Matrix3 Iw;  // Ī·[ω×], column j = Ī·(ω × e_j)
   Iw.col(0) = I_origin.col(1) * omega.z() - I_origin.col(2) * omega.y();
@@ -125,7 +126,8 @@ void accelerationPass(const Model& model, Data& data, const Eigen::Ref<const Vec
     data.oa_gf[i] = oa;
     data.of[i].noalias() = data.oY[i] * oa;
     data.of[i] += data.obias[i];
-    if (fext) data.of[i] -= data.oMi[i].actForce((*fext)[i]);
+    // Most bodies carry no external wrench (a quadruped's feet do): skip the transform there.
+    if (fext && !(*fext)[i].isZero(0.0)) data.of[i] -= data.oMi[i].actForce((*fext)[i]);
   }
 }
 
@@ -143,10 +145,12 @@ void compositePass(const Model& model, Data& data, bool with_derivative_terms,
         data.Q.col(k).tail<3>().noalias() = data.oBcrb[i].rightCols<3>().transpose() * Jk;
       }
       if (accumulate_forces) data.tau[k] = Jk.dot(data.of[i]) + model.armature[k] * a[k];
-      // The path walk writes the upper triangle's ancestor entries; entries between branches
+      // The path walk writes the ancestor entries of both triangles; entries between branches
       // are never written and stay at the zero Data was built with.
       const Force Pk = data.P.col(k);
-      for (int j = k; j >= 0; j = model.dof_parent[j]) data.M(j, k) = data.J.col(j).dot(Pk);
+      for (int j = k; j >= 0; j = model.dof_parent[j]) {
+        data.M(j, k) = data.M(k, j) = data.J.col(j).dot(Pk);
+      }
     }
     if (b.parent >= 0) {
       data.Ycrb[b.parent] += data.Ycrb[i];
@@ -155,7 +159,6 @@ void compositePass(const Model& model, Data& data, bool with_derivative_terms,
     }
   }
   data.M.diagonal() += model.armature;
-  data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose();
 }
 
 // Needs, per body, the composites at the body's own subtree: compositePass leaves Ycrb and

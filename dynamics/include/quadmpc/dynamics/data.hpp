@@ -52,6 +52,9 @@ struct Data {
   // Per dof: one past its last descendant. Depth-first order makes every dof's descendants the
   // contiguous range after it, which the row solves walk for Lᵀ (from the model, fixed).
   std::vector<int> dof_subtree_end;
+  // Per dof: the first dof of the run of consecutive dofs that ends at it on the walk to the
+  // root (dof_parent[k] == k - 1 inside a run): the walk goes in contiguous row ranges.
+  std::vector<int> dof_run_start;
 
   // CRBA: composite inertia of each subtree, in its body frame.
   std::vector<Matrix6> Ycrb;
@@ -87,6 +90,7 @@ struct Data {
   auto ddq_dq() { return ddq_dx.leftCols(tau.size()); }
   auto ddq_dv() { return ddq_dx.rightCols(tau.size()); }
   RowMatrixX dpoint;        // scratch 3 x 2nv for point-velocity derivatives
+  RowMatrixX force_turn;    // scratch kMaxContactRows x nv (padded to 4): λ_c × J_m,ang on paths
   std::vector<Force> fext;  // per body: the contact forces as body-frame wrenches
 
   // Centre of mass.
@@ -98,15 +102,17 @@ struct Data {
   std::vector<Vector3> subtree_com;  // per body, world frame
 
   // Contact dynamics, for up to kMaxContacts 3D contacts (nc of them in the last call).
-  MatrixX Jc;             // stacked contact Jacobians (kMaxContactRows x nv, top 3·nc used)
-  RowMatrixX MinvJcT;     // M⁻¹·Jcᵀ (nv x kMaxContactRows, left 3·nc used)
-  ContactVector gamma;    // contact drift J̇·v plus the Baumgarte terms
-  ContactMatrix JMinvJt;  // Jc·M⁻¹·Jcᵀ (+ damping)
-  Eigen::LLT<ContactMatrix> JMinvJt_llt;
-  ContactVector lambda;          // contact forces (or impulses) on the robot, 3 per contact
-  bool contact_solve_ok = true;  // false when J·M⁻¹·Jᵀ was singular (add damping)
-  VectorX a_free;                // M⁻¹·(τ - h)
-  VectorX tmp_nv;                // scratch of size nv
+  MatrixX Jc;                  // stacked contact Jacobians (kMaxContactRows x nv, top 3·nc used)
+  RowMatrixX MinvJcT;          // M⁻¹·Jcᵀ (nv x kMaxContactRows, left 3·nc used; the solve
+                               // carries M⁻¹·(τ - h) in the next columns)
+  ContactVector gamma;         // contact drift J̇·v plus the Baumgarte terms
+  ContactMatrix JMinvJt;       // Jc·M⁻¹·Jcᵀ (+ damping)
+  ContactMatrix JMinvJt_chol;  // its Cholesky factor L (lower triangle): J·M⁻¹·Jᵀ = L·Lᵀ
+  ContactVector lambda;        // contact forces (or impulses) on the robot, 3 per contact
+  bool contact_solve_ok = true;           // false when J·M⁻¹·Jᵀ was singular (add damping)
+  VectorX a_free;                         // M⁻¹·(τ - h)
+  bool free_acceleration_solved = false;  // a_free came with the contact system's preparation
+  VectorX tmp_nv;                         // scratch of size nv
 };
 
 }  // namespace quadmpc::dynamics
