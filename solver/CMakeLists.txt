@@ -9,6 +9,7 @@ quadmpc_add_library(solver
     src/box_qp.cpp
     src/cost.cpp
     src/cost_sum.cpp
+    src/dense_kernels.cpp
     src/differential_action.cpp
     src/differential_action_costed.cpp
     src/differential_dynamics.cpp

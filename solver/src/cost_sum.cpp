@@ -1,5 +1,6 @@
 #include "quadmpc/solver/cost_sum.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace quadmpc::solver {
@@ -54,11 +55,7 @@ void CostSum::calc(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const 
 }
 
 void CostSum::calcDiff(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const {
-  data.Lx.setZero();
-  data.Lu.setZero();
-  data.Lxx.setZero();
-  data.Luu.setZero();
-  data.Lxu.setZero();
+  clearWritten(data);
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const Term& t = terms_[i];
     if (!t.active) continue;
@@ -68,10 +65,41 @@ void CostSum::calcDiff(CostSumData& data, ConstVectorRef x, ConstVectorRef u) co
   }
 }
 
+void CostSum::clearWritten(CostSumData& data) {
+  DerivativeSupport& s = data.written;
+  const int n = s.x_block;
+  if (n > 0) {
+    data.Lx.head(n).setZero();
+    data.Lxx.topLeftCorner(n, n).setZero();
+  }
+  if (s.x_diagonal) {
+    const int rest = static_cast<int>(data.Lx.size()) - n;
+    data.Lx.tail(rest).setZero();
+    data.Lxx.diagonal().tail(rest).setZero();
+  }
+  if (s.u) {
+    data.Lu.setZero();
+    if (s.u_diagonal) {
+      data.Luu.diagonal().setZero();
+    } else {
+      data.Luu.setZero();
+    }
+  }
+  if (s.xu) data.Lxu.setZero();
+  s = DerivativeSupport{};
+}
+
 // Only where the term's derivatives can be nonzero: most terms touch a block of Lxx or a
 // diagonal, and whole ndx × ndx sums per term were a large share of the cost derivatives.
 void CostSum::addWeighted(double w, const CostData& d, CostSumData& data) const {
   const DerivativeSupport& s = d.support;
+  DerivativeSupport& written = data.written;
+  written.u_diagonal =
+      s.u ? (written.u ? written.u_diagonal : true) && s.u_diagonal : written.u_diagonal;
+  written.x_block = std::max(written.x_block, s.x_block);
+  written.x_diagonal = written.x_diagonal || s.x_diagonal;
+  written.u = written.u || s.u;
+  written.xu = written.xu || s.xu;
   const int n = s.x_block;
   if (n > 0) {
     data.Lx.head(n).noalias() += w * d.Lx.head(n);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "quadmpc/solver/dense_kernels.hpp"
+
 namespace quadmpc::solver {
 
 namespace {
@@ -13,6 +15,14 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The strict upper triangle of a square A ← the transpose of its lower triangle.
+void mirrorLower(Eigen::MatrixXd& A) {
+  const Eigen::Index n = A.rows();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    for (Eigen::Index r = c + 1; r < n; ++r) A(c, r) = A(r, c);
+  }
 }
 
 const ShootingProblem& checked(const std::shared_ptr<ShootingProblem>& problem) {
@@ -51,8 +61,7 @@ SolverDDP::SolverDDP(std::shared_ptr<ShootingProblem> problem)
   }
   Fxu_ = Eigen::MatrixXd::Zero(ndx, ndx + nu_max);
   W_ = Eigen::MatrixXd::Zero(ndx, ndx + nu_max);
-  Qstack_ = Eigen::MatrixXd::Zero(ndx + nu_max, ndx + nu_max);
-  qstack_ = Eigen::VectorXd::Zero(ndx + nu_max);
+  Quuk_scratch_ = Eigen::VectorXd::Zero(nu_max);
   Quu_factor_ = Eigen::MatrixXd::Zero(nu_max, nu_max);
   Kt_ = Eigen::MatrixXd::Zero(ndx, nu_max);
   dx_scaled_ = Eigen::VectorXd::Zero(ndx);
@@ -197,37 +206,28 @@ bool SolverDDP::backwardPass() {
 
   for (int t = T - 1; t >= 0; --t) {
     const auto i = static_cast<std::size_t>(t);
-    const Eigen::MatrixXd& Vxx_next = Vxx_[i + 1];
-    const Eigen::VectorXd& Vx_next = Vx_[i + 1];
     const int nu = nu_[i];
-
-    computeStackedQ(t, Vxx_next, Vx_next);
-    const int ndx = static_cast<int>(Vxx_next.rows());
+    // Vx starts as Qx and Vxx as Qxx (its lower triangle), formed in place.
+    computeQ(t, Vxx_[i + 1], Vx_[i + 1]);
     Eigen::VectorXd& Vx = Vx_[i];
     Eigen::MatrixXd& Vxx = Vxx_[i];
-    // Vx starts as Qx; Vxx as Qxx, built in its lower triangle and mirrored at the end.
-    Vx = qstack_.head(ndx);
-    Vxx.triangularView<Eigen::Lower>() = Qstack_.topLeftCorner(ndx, ndx);
     if (nu > 0) {
-      Quu_[i] = Qstack_.block(ndx, ndx, nu, nu).selfadjointView<Eigen::Lower>();
-      Qxu_[i] = Qstack_.block(ndx, 0, nu, ndx).transpose();
-      Qu_[i] = qstack_.segment(ndx, nu);
-      if (!std::isnan(ureg_)) Quu_[i].diagonal().array() += ureg_;
+      Eigen::MatrixXd& Quu = Quu_[i];
+      mirrorLower(Quu);
+      if (!std::isnan(ureg_)) Quu.diagonal().array() += ureg_;
       if (!computeGains(t)) return false;
-      Quuk_[i].noalias() = Quu_[i] * k_[i];
+      Quuk_[i].noalias() = Quu * k_[i];
       // V(δx) = Q(δx, −k − K·δx): the general form stays right when the box QP clamps controls.
-      Vx.noalias() -= K_[i].transpose() * Qu_[i];
-      Vx.noalias() += K_[i].transpose() * Quuk_[i];
-      Vx.noalias() -= Qxu_[i] * k_[i];
-      Vxx.triangularView<Eigen::Lower>() -= Qxu_[i] * K_[i];
+      auto& gradient = Quuk_scratch_;
+      gradient.head(nu) = Qu_[i] - Quuk_[i];
+      Vx.noalias() -= K_[i].transpose() * gradient.head(nu);
+      kernels::subtractProduct(Vx, Qxu_[i], k_[i]);
+      kernels::subtractProduct(Vxx, Qxu_[i], K_[i], kernels::Part::kLower);
     }
     // Mirror the lower triangle: Vxx is exactly symmetric, and the next knot reads it whole.
-    const auto n = Vxx.rows();
-    for (Eigen::Index c = 0; c < n; ++c) {
-      for (Eigen::Index r = c + 1; r < n; ++r) Vxx(c, r) = Vxx(r, c);
-    }
+    mirrorLower(Vxx);
     if (!std::isnan(xreg_)) Vxx.diagonal().array() += xreg_;
-    if (!is_feasible_) Vx.noalias() += Vxx * fs_[i];
+    if (!is_feasible_) kernels::addProduct(Vx, Vxx, fs_[i]);
     if (!std::isfinite(Vx.lpNorm<Eigen::Infinity>()) ||
         !std::isfinite(Vxx.lpNorm<Eigen::Infinity>())) {
       return false;
@@ -236,60 +236,54 @@ bool SolverDDP::backwardPass() {
   return true;
 }
 
-void SolverDDP::computeStackedQ(int t, const Eigen::MatrixXd& Vxx_next,
-                                const Eigen::VectorXd& Vx_next) {
+void SolverDDP::computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next) {
+  const auto i = static_cast<std::size_t>(t);
   const ActionDataAbstract& d = problem_->runningData(t);
   const int ndx = static_cast<int>(d.Fx.rows());
-  const int nu = static_cast<int>(d.Fu.cols());
-  const int m = ndx + nu;
-  auto Q = Qstack_.topLeftCorner(m, m);
-  Q.topLeftCorner(ndx, ndx).triangularView<Eigen::Lower>() = d.Lxx;
-  Q.bottomLeftCorner(nu, ndx) = d.Lxu.transpose();
-  Q.bottomRightCorner(nu, nu).triangularView<Eigen::Lower>() = d.Luu;
-  auto q = qstack_.head(m);
-  q.head(ndx) = d.Lx;
-  q.tail(nu) = d.Lu;
+  const int nu = nu_[i];
+  // Only the lower triangles of Qxx and Quu are formed (and read, until they are mirrored).
+  Vxx_[i] = d.Lxx;
+  Vx_[i] = d.Lx;
+  Qxu_[i] = d.Lxu;
+  Quu_[i] = d.Luu;
+  Qu_[i] = d.Lu;
+  QBlocks Q{Vxx_[i], Qxu_[i], Quu_[i], Vx_[i], Qu_[i]};
   if (use_transition_factors && d.factors.valid) {
-    transition_products_.accumulate(d.factors, Vxx_next, Vx_next, Q, q);
+    transition_products_.accumulate(d.factors, Vxx_next, Vx_next, Q);
     return;
   }
+  const int m = ndx + nu;
   auto Fxu = Fxu_.leftCols(m);
   Fxu.leftCols(ndx) = d.Fx;
   Fxu.rightCols(nu) = d.Fu;
-  q.noalias() += Fxu.transpose() * Vx_next;
+  Q.x.noalias() += d.Fx.transpose() * Vx_next;
+  Q.u.noalias() += d.Fu.transpose() * Vx_next;
 
-  // [Fx Fu]ᵀ·V'xx·[Fx Fu] is symmetric: one general product W = V'xx·[Fx Fu] and one product
-  // restricted to the lower triangle. (A Cholesky V'xx = LLᵀ with a triangular product and a
-  // symmetric rank update has fewer flops but measured no faster with Eigen at these sizes.)
+  // [Fx Fu]ᵀ·V'xx·[Fx Fu] is symmetric: one general product W = V'xx·[Fx Fu], then the blocks
+  // kept, the diagonal ones restricted to their lower triangles. (A Cholesky V'xx = LLᵀ with a
+  // triangular product and a symmetric rank update has fewer flops but measured no faster with
+  // Eigen at these sizes.)
   auto W = W_.leftCols(m);
   W.noalias() = Vxx_next * Fxu;
-  Q.triangularView<Eigen::Lower>() += Fxu.transpose() * W;
+  Q.xx.triangularView<Eigen::Lower>() += d.Fx.transpose() * W.leftCols(ndx);
+  Q.xu.noalias() += d.Fx.transpose() * W.rightCols(nu);
+  Q.uu.triangularView<Eigen::Lower>() += d.Fu.transpose() * W.rightCols(nu);
 }
 
 bool SolverDDP::computeGains(int t) {
   const auto i = static_cast<std::size_t>(t);
   const int nu = nu_[i];
-  // Factorize a copy in place: no temporaries, and works for any nu ≤ nu_max.
-  Eigen::Ref<Eigen::MatrixXd> factor = Quu_factor_.topLeftCorner(nu, nu);
+  // Factorize a copy in place: works for any nu ≤ nu_max.
+  auto factor = Quu_factor_.topLeftCorner(nu, nu);
   factor = Quu_[i];
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(factor);
-  if (llt.info() != Eigen::Success) return false;
-  // Kᵀ = Qxu·Quu⁻¹ = Qxu·L⁻ᵀ·L⁻¹, solved on the columns of Kᵀ (contiguous, ndx long) rather than
-  // through Eigen's triangular solver, whose set-up dominates at nu = 12.
+  if (!kernels::choleskyInPlace(factor)) return false;
+  // Kᵀ = Qxu·Quu⁻¹ = Qxu·L⁻ᵀ·L⁻¹, solved on the contiguous columns of Kᵀ.
   auto Kt = Kt_.leftCols(nu);
   Kt = Qxu_[i];
-  for (int c = 0; c < nu; ++c) {
-    Kt.col(c).noalias() -= Kt.leftCols(c) * factor.row(c).head(c).transpose();
-    Kt.col(c) /= factor(c, c);
-  }
-  for (int c = nu - 1; c >= 0; --c) {
-    const int after = nu - 1 - c;
-    Kt.col(c).noalias() -= Kt.rightCols(after) * factor.col(c).tail(after);
-    Kt.col(c) /= factor(c, c);
-  }
+  kernels::solveRightCholesky(factor, Kt);
   K_[i] = Kt.transpose();
   k_[i] = Qu_[i];
-  llt.solveInPlace(k_[i]);
+  kernels::solveCholesky(factor, k_[i]);
   return true;
 }
 

@@ -1,108 +1,183 @@
 #include "quadmpc/solver/transition_products.hpp"
 
+#include <type_traits>
+
+#include "column_sweeps.hpp"
+
 namespace quadmpc::solver {
 
 TransitionProducts::TransitionProducts(int ndx, int nu_max) : ndx_(ndx), nv_(ndx / 2) {
   const int m = ndx + nu_max;
+  VJd_ = Eigen::MatrixXd::Zero(ndx, nv_);
   P_ = Eigen::MatrixXd::Zero(ndx, nv_);
-  M_ = Eigen::MatrixXd::Zero(nv_, m);
   Y_ = Eigen::MatrixXd::Zero(ndx, m);
-  R_ = Eigen::MatrixXd::Zero(nv_, m);
-  col_block_ = Eigen::MatrixXd::Zero(ndx, nv_);
-  row_block_ = Eigen::MatrixXd::Zero(nv_, m);
-  z_ = Eigen::VectorXd::Zero(ndx);
+  Mt_ = Eigen::MatrixXd::Zero(m, nv_);
+  Gt_ = Eigen::MatrixXd::Zero(ndx, nv_);
+  g_ = Eigen::VectorXd::Zero(ndx);
   r_ = Eigen::VectorXd::Zero(nv_);
+  w_ = Eigen::VectorXd::Zero(ndx);
+  z_ = Eigen::VectorXd::Zero(nv_);
 }
 
 namespace {
 
-// The nb-wide pieces of the products: Jx = blkdiag(Bx, I) and Jδ = blkdiag(Bδ, I). NB is nb at
-// compile time when known (6 for a free flyer), so Eigen unrolls these small products.
-template <int NB>
-struct BlockProducts {
-  // The first nb columns of out = V·J (out has V's rows).
-  static void columns(const Eigen::MatrixXd& V, const Eigen::MatrixXd& J, int nb,
-                      Eigen::MatrixXd& out) {
-    out.template leftCols<NB>(nb).noalias() =
-        V.template leftCols<NB>(nb).lazyProduct(J.template topLeftCorner<NB, NB>(nb, nb));
-  }
-  // out = Bᵀ·rows for the nb × nb block B of J.
-  template <typename Rows, typename Out>
-  static void rows(const Eigen::MatrixXd& J, int nb, const Rows& rows, Out&& out) {
-    out.noalias() = J.template topLeftCorner<NB, NB>(nb, nb).transpose().lazyProduct(rows);
-  }
+using detail::Index;
+using detail::sweep;
+using detail::Terms;
+
+// Column-major operand: element (i, j) at data[j·ld + i].
+template <typename Scalar>
+struct View {
+  Scalar* data;
+  Index ld;
+  Scalar* col(Index j) const { return data + j * ld; }
+  Scalar& operator()(Index i, Index j) const { return data[j * ld + i]; }
 };
 
-}  // namespace
+template <typename Matrix>
+auto view(Matrix& A) {
+  return View<std::remove_reference_t<decltype(*A.data())>>{A.data(), A.outerStride()};
+}
+
+struct Operands {
+  Index ndx, nv, nb, nu;
+  double c, hq, hv;
+  View<const double> V, Bx, Bd, Ax, Au;  // Bx, Bδ: the leading nb × nb blocks of Jx, Jδ
+  const double* vx;
+  View<double> VJd, P, Y, Mt, Gt, Qxx, Qxu, Quu;
+  double* g;  // Gt·Y(:nb, j) (2·nb)
+  double* r;  // one column of R = Hᵀ·Jδᵀ·Y, then Hᵀ·Jδᵀ·V'x (nv)
+  double* w;  // one column of Jxᵀ·Y + Nᵀ·Jδᵀ·Y (ndx)
+  double* z;  // (Jδᵀ·V'x)_q (nv)
+  double* qx;
+  double* qu;
+};
 
 // Notation of TransitionFactors: Jx = blkdiag(Bx, I), Jδ = blkdiag(Bδ, I) with nb × nb blocks,
 // N = [0 c·I; 0 0] (ndx × ndx), H = [hq·I; hv·I] (ndx × nv), subscripts q and v for the first and
-// second halves of the rows or columns. Products with Jx, Jδ, N, H are a scaled sum of halves plus
-// a correction of nb rows or columns.
-void TransitionProducts::accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx,
-                                    const Eigen::VectorXd& Vx, MatrixRef Q, VectorRef q) {
-  if (f.nb == 6) {
-    accumulate<6>(f, Vxx, Vx, Q, q);
-  } else {
-    accumulate<Eigen::Dynamic>(f, Vxx, Vx, Q, q);
+// second halves of the rows or columns. A product with Jx, Jδ, N or H is a scaled sum of halves
+// plus a correction of nb rows or columns, so each is folded into the sweep that forms a column.
+QUADMPC_SOLVER_CLONES
+void accumulateColumns(const Operands& o) {
+  const Index ndx = o.ndx, nv = o.nv, nb = o.nb, m = o.ndx + o.nu;
+  const double c = o.c, hq = o.hq, hv = o.hv;
+
+  // V'·Jδ and V'·Jx differ from V' in their first nb columns only: V'(:, :nb)·Bδ and ·Bx (the
+  // latter is already Y's first nb columns before the P·M term).
+  for (Index j = 0; j < nb; ++j) {
+    double* vjd = o.VJd.col(j);
+    double* y = o.Y.col(j);
+    for (Index i = 0; i < ndx; ++i) vjd[i] = y[i] = 0.0;
+    sweep(vjd, Terms{o.V.data, o.V.ld, o.Bd.col(j), 1, nb}, 0, ndx);
+    sweep(y, Terms{o.V.data, o.V.ld, o.Bx.col(j), 1, nb}, 0, ndx);
   }
+  // P = V'·Jδ·H = hq·(V'·Jδ)_q + hv·V'_v.
+  for (Index j = 0; j < nv; ++j) {
+    const double* a = j < nb ? o.VJd.col(j) : o.V.col(j);
+    const double* b = o.V.col(nv + j);
+    double* p = o.P.col(j);
+    for (Index i = 0; i < ndx; ++i) p[i] = hq * a[i] + hv * b[i];
+  }
+  // M = [Ax Au] transposed, so that the rows of Mᵀ·R below are contiguous.
+  for (Index i = 0; i < ndx; ++i) {
+    for (Index k = 0; k < nv; ++k) o.Mt(i, k) = o.Ax(k, i);
+  }
+  for (Index i = ndx; i < m; ++i) {
+    for (Index k = 0; k < nv; ++k) o.Mt(i, k) = o.Au(k, i - ndx);
+  }
+
+  // Gt = [Bδᵀ; Bxᵀ] (2·nb × nb): the corrections of the first nb rows of Jδᵀ·Y and Jxᵀ·Y.
+  for (Index l = 0; l < nb; ++l) {
+    for (Index a = 0; a < nb; ++a) {
+      o.Gt(a, l) = o.Bd(l, a);
+      o.Gt(nb + a, l) = o.Bx(l, a);
+    }
+  }
+
+  for (Index j = 0; j < m; ++j) {
+    // Y(:, j) = (V'·[Jx 0] + (V'·Jδ)·[N 0] + P·M)(:, j).
+    double* y = o.Y.col(j);
+    if (j >= nb && j < nv) {
+      const double* v = o.V.col(j);
+      for (Index i = 0; i < ndx; ++i) y[i] = v[i];
+    } else if (j >= nv && j < ndx) {
+      const double* v = o.V.col(j);
+      const double* d = j - nv < nb ? o.VJd.col(j - nv) : o.V.col(j - nv);
+      for (Index i = 0; i < ndx; ++i) y[i] = v[i] + c * d[i];
+    } else if (j >= ndx) {
+      for (Index i = 0; i < ndx; ++i) y[i] = 0.0;
+    }
+    const double* mj = j < ndx ? o.Ax.col(j) : o.Au.col(j - ndx);
+    sweep(y, Terms{o.P.data, o.P.ld, mj, 1, nv}, 0, ndx);
+
+    // R(:, j) = Hᵀ·(Jδᵀ·Y)(:, j), where (Jδᵀ·Y)_q differs from Y_q in its first nb rows, and
+    // w = (Jxᵀ·Y + Nᵀ·Jδᵀ·Y)(:, j); both take [Bδᵀ; Bxᵀ]·Y(:nb, j), formed in one sweep.
+    double* g = o.g;
+    for (Index i = 0; i < 2 * nb; ++i) g[i] = 0.0;
+    sweep(g, Terms{o.Gt.data, o.Gt.ld, y, 1, nb}, 0, 2 * nb);
+    double* r = o.r;
+    double* w = o.w;
+    for (Index a = 0; a < nb; ++a) {
+      r[a] = hq * g[a] + hv * y[nv + a];
+      w[a] = g[nb + a];
+      w[nv + a] = y[nv + a] + c * g[a];
+    }
+    for (Index i = nb; i < nv; ++i) {
+      r[i] = hq * y[i] + hv * y[nv + i];
+      w[i] = y[i];
+    }
+    for (Index i = nv + nb; i < ndx; ++i) w[i] = y[i] + c * y[i - nv];
+
+    // Q(:, j) += w + (Mᵀ·R)(:, j) on the rows kept: Qxx's lower triangle, all of Qxu (the
+    // column-major form the gains solve reads) and Quu's lower triangle.
+    const Terms mr{o.Mt.data, o.Mt.ld, r, 1, nv};
+    if (j < ndx) {
+      double* qj = o.Qxx.col(j);
+      for (Index i = j; i < ndx; ++i) qj[i] += w[i];
+      sweep(qj, mr, j, ndx);
+    } else {
+      const Index a = j - ndx;
+      double* qj = o.Qxu.col(a);
+      for (Index i = 0; i < ndx; ++i) qj[i] += w[i];
+      sweep(qj, mr, 0, ndx);
+      sweep(o.Quu.col(a), Terms{o.Mt.data + ndx, o.Mt.ld, r, 1, nv}, a, o.nu);
+    }
+  }
+
+  // The same factors for the gradient: q += [Fx Fu]ᵀ·V'x.
+  const double* vx = o.vx;
+  double* q = o.qx;
+  for (Index a = 0; a < nb; ++a) {
+    const double* bd = o.Bd.col(a);
+    const double* bx = o.Bx.col(a);
+    double td = 0.0, tx = 0.0;
+    for (Index l = 0; l < nb; ++l) {
+      td += bd[l] * vx[l];
+      tx += bx[l] * vx[l];
+    }
+    o.z[a] = td;
+    q[a] += tx;
+  }
+  for (Index i = nb; i < nv; ++i) o.z[i] = vx[i];
+  for (Index i = nb; i < ndx; ++i) q[i] += vx[i];
+  for (Index i = 0; i < nv; ++i) {
+    q[nv + i] += c * o.z[i];
+    o.r[i] = hq * o.z[i] + hv * vx[nv + i];
+  }
+  sweep(q, Terms{o.Mt.data, o.Mt.ld, o.r, 1, nv}, 0, ndx);
+  sweep(o.qu, Terms{o.Mt.data + ndx, o.Mt.ld, o.r, 1, nv}, 0, o.nu);
 }
 
-template <int NB>
+}  // namespace
+
 void TransitionProducts::accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx,
-                                    const Eigen::VectorXd& Vx, MatrixRef Q, VectorRef q) {
-  using Blocks = BlockProducts<NB>;
-  const int ndx = ndx_, nv = nv_, nb = f.nb;
-  const int nu = static_cast<int>(f.Au->cols());
-  const int m = ndx + nu;
-
-  // P = V'·Jδ·H = hq·(V'·Jδ)_q + hv·V'_v; (V'·Jδ)_q differs from V'_q in its first nb columns.
-  auto VJd = col_block_.leftCols(nb);
-  Blocks::columns(Vxx, *f.Jdx, nb, col_block_);
-  P_.noalias() = f.hq * Vxx.leftCols(nv) + f.hv * Vxx.rightCols(nv);
-  P_.leftCols(nb) += f.hq * (VJd - Vxx.leftCols(nb));
-
-  auto M = M_.leftCols(m);
-  M.leftCols(ndx) = *f.Ax;
-  M.rightCols(nu) = *f.Au;
-
-  // Y = V'·[Fx Fu] = V'·[Jx 0] + (V'·Jδ)·[N 0] + P·M.
-  auto Y = Y_.leftCols(m);
-  Y.leftCols(ndx) = Vxx;
-  Blocks::columns(Vxx, *f.Jx, nb, Y_);
-  Y.middleCols(nv, nv) += f.c * Vxx.leftCols(nv);
-  Y.middleCols(nv, nb) += f.c * (VJd - Vxx.leftCols(nb));
-  Y.rightCols(nu).setZero();
-  Y.noalias() += P_ * M;
-
-  // [Fx Fu]ᵀ·Y = [Jxᵀ·Y + Nᵀ·Jδᵀ·Y; 0] + Mᵀ·R with R = Hᵀ·Jδᵀ·Y; (Jδᵀ·Y)_q differs from Y_q in
-  // its first nb rows.
-  auto JdY = row_block_.topLeftCorner(nb, m);
-  Blocks::rows(*f.Jdx, nb, Y.template topRows<NB>(nb), JdY);
-  auto R = R_.leftCols(m);
-  R.noalias() = f.hq * Y.topRows(nv) + f.hv * Y.bottomRows(nv);
-  R.topRows(nb) += f.hq * (JdY - Y.topRows(nb));
-  // Y becomes Jxᵀ·Y + Nᵀ·Jδᵀ·Y in place: velocity rows first, while the top rows are still Y_q.
-  Y.bottomRows(nv) += f.c * Y.topRows(nv);
-  Y.middleRows(nv, nb) += f.c * (JdY - Y.topRows(nb));
-  auto JxY = row_block_.topLeftCorner(nb, m);  // JdY is no longer needed
-  Blocks::rows(*f.Jx, nb, Y.template topRows<NB>(nb), JxY);
-  Y.topRows(nb) = JxY;
-  // Its columns past ndx fall in the upper triangle of Q: only the state block is added.
-  Q.topLeftCorner(ndx, ndx).triangularView<Eigen::Lower>() += Y.leftCols(ndx);
-  Q.topLeftCorner(m, m).triangularView<Eigen::Lower>() += M.transpose() * R;
-
-  // The same factors for the gradient: [Fx Fu]ᵀ·V'x.
-  const auto Bx = f.Jx->topLeftCorner(nb, nb);
-  const auto Bd = f.Jdx->topLeftCorner(nb, nb);
-  z_ = Vx;
-  z_.head(nb).noalias() = Bd.transpose() * Vx.head(nb);
-  r_.noalias() = f.hq * z_.head(nv) + f.hv * z_.tail(nv);
-  auto qx = q.head(ndx);
-  qx.tail(ndx - nb) += Vx.tail(ndx - nb);
-  qx.head(nb).noalias() += Bx.transpose() * Vx.head(nb);
-  qx.tail(nv) += f.c * z_.head(nv);
-  q.head(m).noalias() += M.transpose() * r_;
+                                    const Eigen::VectorXd& Vx, QBlocks Q) {
+  const Operands o{ndx_,       nv_,        f.nb,        f.Au->cols(), f.c,         f.hq,
+                   f.hv,       view(Vxx),  view(*f.Jx), view(*f.Jdx), view(*f.Ax), view(*f.Au),
+                   Vx.data(),  view(VJd_), view(P_),    view(Y_),     view(Mt_),   view(Gt_),
+                   view(Q.xx), view(Q.xu), view(Q.uu),  g_.data(),    r_.data(),   w_.data(),
+                   z_.data(),  Q.x.data(), Q.u.data()};
+  accumulateColumns(o);
 }
 
 }  // namespace quadmpc::solver

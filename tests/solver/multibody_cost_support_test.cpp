@@ -74,6 +74,36 @@ TEST(SolverCostSupport, WalkingBenchmarkSumsEqualTheDenseSums) {
   EXPECT_EQ(expectDenseSums(*walk.problem, xs, walk.us), walk.problem->T() - 3);
 }
 
+// The sums are zeroed only where the previous evaluation wrote: switching terms off (here every
+// other one, then all but the first) must leave nothing of them behind.
+TEST(SolverCostSupport, DeactivatedTermsLeaveNothingBehind) {
+  WalkingBenchmarkOptions options;
+  options.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
+  const auto walk = buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
+  std::mt19937 rng(5);
+  std::vector<Eigen::VectorXd> xs = walk.xs;
+  for (auto& x : xs) x = randomState(*q12Model(), rng, 0.5);
+  auto& problem = *walk.problem;
+  EXPECT_EQ(expectDenseSums(problem, xs, walk.us), problem.T() - 3);
+  auto forEachCostSum = [&](auto&& f) {
+    for (int k = 0; k < problem.T(); ++k) {
+      const auto* euler = dynamic_cast<const IntegratedActionModelEuler*>(&problem.runningModel(k));
+      if (!euler) continue;
+      const auto& knot =
+          dynamic_cast<const DifferentialActionModelContactFwdDynamics&>(euler->differential());
+      f(knot.costs());
+    }
+  };
+  forEachCostSum([](CostSum& sum) {
+    for (int i = 1; i < sum.size(); i += 2) sum.term(i).active = false;
+  });
+  EXPECT_EQ(expectDenseSums(problem, xs, walk.us), problem.T() - 3);
+  forEachCostSum([](CostSum& sum) {
+    for (int i = 1; i < sum.size(); ++i) sum.term(i).active = false;
+  });
+  EXPECT_EQ(expectDenseSums(problem, xs, walk.us), problem.T() - 3);
+}
+
 TEST(SolverCostSupport, TrotProblemSumsEqualTheDenseSums) {
   auto model = q12Model();
   const Eigen::VectorXd x0 = q12StandingState(*model);

@@ -57,7 +57,8 @@ TEST(SolverTransitionFactors, ReproduceTheDenseEulerJacobians) {
 }
 
 // One knot: Q += [Fx Fu]ᵀ·V'·[Fx Fu], q += [Fx Fu]ᵀ·v' from the factors equal the dense products,
-// for a random symmetric V' of the value function's scale.
+// for a random symmetric V' of the value function's scale and a random (unsymmetric) Q0, so a
+// block written from the wrong triangle would show.
 TEST(SolverTransitionFactors, KnotProductsEqualTheDenseProducts) {
   const WalkingBenchmark walk = q12Walk();
   auto& problem = *walk.problem;
@@ -80,17 +81,29 @@ TEST(SolverTransitionFactors, KnotProductsEqualTheDenseProducts) {
     const Eigen::VectorXd q0 = Eigen::VectorXd::NullaryExpr(m, [&] { return uni(rng); });
     const Eigen::MatrixXd Q_dense = Q0 + F.transpose() * V * F;
     const Eigen::VectorXd q_dense = q0 + F.transpose() * v;
-    Eigen::MatrixXd Q = Q0;
-    Eigen::VectorXd q = q0;
-    products.accumulate(d.factors, V, v, Q, q);
-    const Eigen::MatrixXd lower = Q.triangularView<Eigen::Lower>();
-    const Eigen::MatrixXd lower_dense = Q_dense.triangularView<Eigen::Lower>();
-    EXPECT_LT(relative(lower, lower_dense), 1e-12) << "knot " << k;
-    EXPECT_LT(relative(q, q_dense), 1e-12) << "knot " << k;
-    // The upper triangle is left as it was.
-    const Eigen::MatrixXd upper = Q.triangularView<Eigen::StrictlyUpper>();
-    const Eigen::MatrixXd upper0 = Q0.triangularView<Eigen::StrictlyUpper>();
-    EXPECT_EQ(upper, upper0) << "knot " << k;
+    // The blocks the backward pass keeps: Qxx and Quu by their lower triangles, Qxu whole.
+    Eigen::MatrixXd Qxx = Q0.topLeftCorner(ndx, ndx);
+    Eigen::MatrixXd Qxu = Q0.topRightCorner(ndx, m - ndx);
+    Eigen::MatrixXd Quu = Q0.bottomRightCorner(m - ndx, m - ndx);
+    Eigen::VectorXd qx = q0.head(ndx);
+    Eigen::VectorXd qu = q0.tail(m - ndx);
+    products.accumulate(d.factors, V, v, QBlocks{Qxx, Qxu, Quu, qx, qu});
+    auto lower = [](const Eigen::MatrixXd& X) -> Eigen::MatrixXd {
+      return X.triangularView<Eigen::Lower>();
+    };
+    auto strictlyUpper = [](const Eigen::MatrixXd& X) -> Eigen::MatrixXd {
+      return X.triangularView<Eigen::StrictlyUpper>();
+    };
+    EXPECT_LT(relative(lower(Qxx), lower(Q_dense.topLeftCorner(ndx, ndx))), 1e-12) << "knot " << k;
+    EXPECT_LT(relative(Qxu, Q_dense.topRightCorner(ndx, m - ndx)), 1e-12) << "knot " << k;
+    EXPECT_LT(relative(lower(Quu), lower(Q_dense.bottomRightCorner(m - ndx, m - ndx))), 1e-12)
+        << "knot " << k;
+    EXPECT_LT(relative(qx, q_dense.head(ndx)), 1e-12) << "knot " << k;
+    EXPECT_LT(relative(qu, q_dense.tail(m - ndx)), 1e-12) << "knot " << k;
+    // The strict upper triangles of the diagonal blocks are left as they were.
+    EXPECT_EQ(strictlyUpper(Qxx), strictlyUpper(Q0.topLeftCorner(ndx, ndx))) << "knot " << k;
+    EXPECT_EQ(strictlyUpper(Quu), strictlyUpper(Q0.bottomRightCorner(m - ndx, m - ndx)))
+        << "knot " << k;
   }
 }
 

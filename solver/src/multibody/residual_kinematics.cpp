@@ -4,6 +4,7 @@
 
 #include "quadmpc/dynamics/kinematics.hpp"
 #include "quadmpc/solver/cost.hpp"
+#include "quadmpc/solver/dense_kernels.hpp"
 
 namespace quadmpc::solver {
 namespace {
@@ -53,7 +54,13 @@ void ResidualModelMultibody::configurationGaussNewton(const ResidualData& R,
   const auto Rq = R.Rx.leftCols(nv);
   c.Lx.head(nv).noalias() = Rq.transpose() * A.Ar;
   c.ArrRx.leftCols(nv).noalias() = A.Arr.asDiagonal() * Rq;
-  c.Lxx.topLeftCorner(nv, nv).noalias() = Rq.transpose().lazyProduct(c.ArrRx.leftCols(nv));
+  // Rqᵀ·(Arr·Rq) as a sum of nr columns of Rqᵀ (the dense kernel's form; a coefficient-wise
+  // product of these shapes was the largest part of the cost derivatives).
+  auto RqT = c.RxT.topRows(nv);
+  RqT = Rq.transpose();
+  auto Lqq = c.Lxx.topLeftCorner(nv, nv);
+  Lqq.setZero();
+  kernels::addProduct(Lqq, RqT, c.ArrRx.leftCols(nv));
 }
 
 DerivativeSupport ResidualModelMultibody::configurationSupport() const {

@@ -20,6 +20,9 @@ struct CostSumData {
   Eigen::VectorXd Lx, Lu;
   Eigen::MatrixXd Lxx, Luu, Lxu;
   std::vector<std::unique_ptr<CostData>> terms;
+  // Where the sums may be nonzero: the union of the supports added since they were last zeroed,
+  // so the next calcDiff zeroes that and not all of Lxx (nothing before the first calcDiff).
+  DerivativeSupport written;
 };
 
 class CostSum {
@@ -53,6 +56,8 @@ class CostSum {
   int nu() const { return nu_; }
 
  private:
+  // Zeroes data's sums where they may be nonzero (data.written).
+  static void clearWritten(CostSumData& data);
   // data += w·(term derivatives), over the term's DerivativeSupport only.
   void addWeighted(double w, const CostData& d, CostSumData& data) const;
 

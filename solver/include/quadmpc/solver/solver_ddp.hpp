@@ -11,8 +11,6 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "quadmpc/solver/shooting_problem.hpp"
 #include "quadmpc/solver/transition_products.hpp"
 
@@ -107,8 +105,9 @@ class SolverDDP {
   bool tryStep(double alpha, double& dV);
   void acceptTrial(bool feasible);
   bool backwardPass();
-  // Stacked Hessian of knot t into Qstack_ (lower triangle) and gradient into qstack_.
-  void computeStackedQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next);
+  // The local model of knot t where the backward pass reads it: Qxx (lower triangle) into
+  // Vxx_[t], Qx into Vx_[t], and Qxu_[t], Quu_[t] (lower triangle), Qu_[t].
+  void computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next);
   void evaluateDerivatives(bool first);
   void computeGaps();
   void increaseRegularization();
@@ -127,10 +126,9 @@ class SolverDDP {
   std::vector<Eigen::MatrixXd> Quu_, Qxu_, K_;
   Eigen::MatrixXd Quu_factor_;
   Eigen::MatrixXd Kt_;  // Kᵀ while it is solved for (ndx × nu_max)
-  // Backward-pass work space: [Fx Fu], V'xx·[Fx Fu], the stacked Hessian [Qxx Qxu; Qux Quu]
-  // (lower triangle) and the stacked gradient [Qx; Qu].
-  Eigen::MatrixXd Fxu_, W_, Qstack_;
-  Eigen::VectorXd qstack_;
+  // Backward-pass work space of the dense path: [Fx Fu] and V'xx·[Fx Fu]; Qu − Quu·k.
+  Eigen::MatrixXd Fxu_, W_;
+  Eigen::VectorXd Quuk_scratch_;
   TransitionProducts transition_products_;  // the same products from factored Jacobians
   Eigen::VectorXd dx_scaled_;               // scratch for (α − 1)·f̄
 

@@ -1,40 +1,48 @@
 #pragma once
 // The backward pass's products with the transition Jacobians, in the factored form of a
 // second-order step (TransitionFactors, action.hpp):
-//   Q += [Fx Fu]ᵀ·V'xx·[Fx Fu]  (lower triangle),  q += [Fx Fu]ᵀ·V'x.
+//   Q += [Fx Fu]ᵀ·V'xx·[Fx Fu],  q += [Fx Fu]ᵀ·V'x  (Q by the blocks of QBlocks).
 // With [Fx Fu] = [Jx 0] + Jδ·([N 0] + H·M), M = [Ax Au] (nv × (ndx + nu)), the only dense
 // products are (V'xx·Jδ·H)·M (ndx × nv × (ndx + nu)) and Mᵀ·(Hᵀ·Jδᵀ·Y) (lower triangle, inner
 // size nv): about half the multiply-adds of the dense V'xx·[Fx Fu] and [Fx Fu]ᵀ·W. Everything
-// else is a copy, a scaled sum, or an nb × nb block product.
+// else is a scaled sum or an nb × nb block product, done column by column in the same sweep as
+// the products (dense_kernels.hpp) so each column of the work matrices is formed in one pass.
 #include "quadmpc/solver/action.hpp"
 
 namespace quadmpc::solver {
+
+// The blocks of Q = [Qxx Qxu; Qux Quu] and q = [Qx; Qu] the backward pass keeps, in its own
+// storage: Qxx and Quu by their lower triangles, Qxu (ndx × nu) whole.
+struct QBlocks {
+  MatrixRef xx;
+  MatrixRef xu;
+  MatrixRef uu;
+  VectorRef x;
+  VectorRef u;
+};
 
 class TransitionProducts {
  public:
   // Work space for ndx = 2·nv and controls up to nu_max; allocates here only.
   TransitionProducts(int ndx, int nu_max);
 
-  // Q: (ndx + nu) square, only its lower triangle is updated; q: ndx + nu. Allocation-free.
+  // Q += [Fx Fu]ᵀ·V'xx·[Fx Fu], q += [Fx Fu]ᵀ·V'x: the lower triangles of Q.xx and Q.uu (their
+  // strict upper triangles are left untouched), all of Q.xu. Allocation-free.
   void accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx, const Eigen::VectorXd& Vx,
-                  MatrixRef Q, VectorRef q);
+                  QBlocks Q);
 
  private:
-  // NB: nb at compile time (Eigen::Dynamic for any).
-  template <int NB>
-  void accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx, const Eigen::VectorXd& Vx,
-                  MatrixRef Q, VectorRef q);
-
   int ndx_;
   int nv_;
-  Eigen::MatrixXd P_;  // V'xx·Jδ·H                                 ndx × nv
-  Eigen::MatrixXd M_;  // [Ax Au]                                   nv × (ndx + nu)
-  Eigen::MatrixXd Y_;  // V'xx·[Fx Fu], then Jxᵀ·Y + Nᵀ·Jδᵀ·Y       ndx × (ndx + nu)
-  Eigen::MatrixXd R_;  // Hᵀ·Jδᵀ·Y                                  nv × (ndx + nu)
-  Eigen::MatrixXd col_block_;  // first nb columns of V'xx·Jδ       ndx × nb (nb ≤ nv)
-  Eigen::MatrixXd row_block_;  // first nb rows of Jδᵀ·Y, Jxᵀ·Y     nb × (ndx + nu)
-  Eigen::VectorXd z_;          // Jδᵀ·V'x                                   ndx
-  Eigen::VectorXd r_;          // Hᵀ·Jδᵀ·V'x                                nv
+  Eigen::MatrixXd VJd_;  // first nb columns of V'xx·Jδ                 ndx × nb (nb ≤ nv)
+  Eigen::MatrixXd P_;    // V'xx·Jδ·H                                   ndx × nv
+  Eigen::MatrixXd Y_;    // V'xx·[Fx Fu]                                ndx × (ndx + nu)
+  Eigen::MatrixXd Mt_;   // [Ax Au]ᵀ                                    (ndx + nu) × nv
+  Eigen::MatrixXd Gt_;   // [Bδᵀ; Bxᵀ]                                 2·nb × nb
+  Eigen::VectorXd g_;    // Gt·Y(:nb, j)                                2·nb
+  Eigen::VectorXd r_;    // one column of Hᵀ·Jδᵀ·Y, then Hᵀ·Jδᵀ·V'x      nv
+  Eigen::VectorXd w_;    // one column of Jxᵀ·Y + Nᵀ·Jδᵀ·Y              ndx
+  Eigen::VectorXd z_;    // (Jδᵀ·V'x)_q                                 nv
 };
 
 }  // namespace quadmpc::solver
