@@ -37,11 +37,6 @@ std::array<Gait, kNumGaitTypes> gaitTable(const GaitDefaults& defaults) {
   return table;
 }
 
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
-
 bool finite(const Policy& p) {
   for (int k = 0; k < p.n; ++k) {
     if (!p.us[k].allFinite() || !p.Ks[k].allFinite() || !p.xs[k].allFinite()) return false;
@@ -156,19 +151,15 @@ GaitType MpcPlanner::wantedGait(const EstimateSnapshot& estimate,
 void MpcPlanner::applyCommandedTiming(GaitType gait, const dds::GaitParameters& params) {
   // The command filter has already bounded these (commands: limits) and replaced unset ones
   // with the configured defaults.
-  if (!twoBeat(gait)) return;
-  const Gait& g = scheduler_.gaitTable(gait);
-  if (g.period_s != params.step_period || g.duty != params.duty_factor ||
-      scheduler_.retimePending()) {
-    scheduler_.retime(gait, params.step_period, params.duty_factor);
-  }
+  // Retiming to the timing in force is a no-op (and cancels a pending change).
+  if (twoBeat(gait)) scheduler_.retime(gait, params.step_period, params.duty_factor);
 }
 
 void MpcPlanner::planFootholds(const Eigen::Vector3d& velocity_cmd,
                                solver::LocomotionCommand& lc) const {
   lc.next_foothold_given = 0;
   const Eigen::Quaterniond orientation(x0_[6], x0_[3], x0_[4], x0_[5]);  // q stores x, y, z, w
-  const double yaw = yawOf(orientation);
+  const double yaw = dynamics::yawOf(orientation);
   const double c = std::cos(yaw), s = std::sin(yaw);
   FootholdInput in;
   in.base_position = x0_.head<3>();

@@ -69,6 +69,11 @@ void dDifference(const Model& model, const Eigen::Ref<const VectorX>& q0,
   }
 }
 
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
 VectorX neutral(const Model& model) {
   VectorX q = VectorX::Zero(model.nq);
   if (model.floating()) q[6] = 1.0;

@@ -58,7 +58,8 @@ ControlInputs sensors(std::int64_t t, const std::array<double, kNumJoints>& pose
   return in;
 }
 
-void publishStandingPolicy(PolicyHandoff& handoff, std::int64_t t0, std::uint64_t seq) {
+void publishStandingPolicy(PolicyHandoff& handoff, std::int64_t t0, std::uint64_t seq,
+                           double torque = 1.5) {
   Policy& p = handoff.writeSlot();
   p.t0_ns = t0;
   p.dt = 0.01;
@@ -72,7 +73,7 @@ void publishStandingPolicy(PolicyHandoff& handoff, std::int64_t t0, std::uint64_
     for (int j = 0; j < kNumJoints; ++j) x[7 + j] = pose[j];
   }
   for (int k = 0; k < p.n; ++k) {
-    p.us[k].setConstant(1.5);
+    p.us[k].setConstant(torque);
     p.Ks[k].setZero();
     p.contacts[k] = kAllFeet;
   }
@@ -80,19 +81,27 @@ void publishStandingPolicy(PolicyHandoff& handoff, std::int64_t t0, std::uint64_
 }
 
 struct Rig {
+  explicit Rig(const ControlCoreConfig& config = coreConfig())
+      : core(q12(), config, *handoff, *ring) {}
   std::unique_ptr<PolicyHandoff> handoff = std::make_unique<PolicyHandoff>();
   std::unique_ptr<TelemetryRing> ring = std::make_unique<TelemetryRing>();
-  ControlCore core{q12(), coreConfig(), *handoff, *ring};
+  ControlCore core;
 };
 
-// Stands up; returns the time at which STAND was reached.
-std::int64_t standUp(Rig& rig) {
-  const auto lying = legPose(0.0, 1.1, -2.6);
-  ControlInputs in = sensors(kStart, lying);
+// Starts the stand-up from lying and publishes the standing policy for the moment it ends;
+// returns that moment (the next tick there hands over to the MPC).
+std::int64_t standUpWithPolicy(Rig& rig) {
+  ControlInputs in = sensors(kStart, legPose(0.0, 1.1, -2.6));
   in.request = SafetyRequest::StandUp;
   rig.core.tick(in);
   const std::int64_t t = kStart + 1000 * kMs;
   publishStandingPolicy(*rig.handoff, t, 1);
+  return t;
+}
+
+// Stands up; returns the time at which STAND was reached.
+std::int64_t standUp(Rig& rig) {
+  const std::int64_t t = standUpWithPolicy(rig);
   rig.core.tick(sensors(t, legPose(0.0, 0.8, -1.5)));
   return t;
 }
@@ -139,17 +148,11 @@ TEST(DaemonControlCore, JointImpedanceModeSendsThePolicysReferenceToTheDrivers) 
   config.joint_impedance = true;
   config.impedance_kp = 20.0;
   config.impedance_kd = 0.5;
-  auto handoff = std::make_unique<PolicyHandoff>();
-  auto ring = std::make_unique<TelemetryRing>();
-  ControlCore core(q12(), config, *handoff, *ring);
-  ControlInputs in = sensors(kStart, legPose(0.0, 1.1, -2.6));
-  in.request = SafetyRequest::StandUp;
-  core.tick(in);
-  const std::int64_t t = kStart + 1000 * kMs;
-  publishStandingPolicy(*handoff, t, 1);
+  Rig rig(config);
+  const std::int64_t t = standUpWithPolicy(rig);
   // The joints sit 0.1 rad off the plan: in torque mode a gain would act here; in impedance
   // mode the drivers' PD does, around the policy's reference.
-  const JointCommands& c = core.tick(sensors(t, legPose(0.1, 0.9, -1.4)));
+  const JointCommands& c = rig.core.tick(sensors(t, legPose(0.1, 0.9, -1.4)));
   ASSERT_EQ(c.mode, ActuatorMode::Mpc);
   const auto plan = legPose(0.0, 0.8, -1.5);
   for (int j = 0; j < kNumJoints; ++j) {
@@ -168,17 +171,11 @@ TEST(DaemonControlCore, TorqueModeHoldGainsCenterTheDriversPdOnTheMeasuredState)
   ControlCoreConfig config = coreConfig();
   config.hold_kp = 20.0;
   config.hold_kd = 0.5;
-  auto handoff = std::make_unique<PolicyHandoff>();
-  auto ring = std::make_unique<TelemetryRing>();
-  ControlCore core(q12(), config, *handoff, *ring);
-  ControlInputs in = sensors(kStart, legPose(0.0, 1.1, -2.6));
-  in.request = SafetyRequest::StandUp;
-  core.tick(in);
-  const std::int64_t t = kStart + 1000 * kMs;
-  publishStandingPolicy(*handoff, t, 1);
+  Rig rig(config);
+  const std::int64_t t = standUpWithPolicy(rig);
   ControlInputs now = sensors(t, legPose(0.1, 0.9, -1.4));
   for (int j = 0; j < kNumJoints; ++j) now.dq[j] = 0.01 * j;
-  const JointCommands& c = core.tick(now);
+  const JointCommands& c = rig.core.tick(now);
   ASSERT_EQ(c.mode, ActuatorMode::Mpc);
   for (int j = 0; j < kNumJoints; ++j) {
     EXPECT_DOUBLE_EQ(c.tau_ff[j], 1.5) << j;  // u_ff + K·δ with K = 0
@@ -190,6 +187,19 @@ TEST(DaemonControlCore, TorqueModeHoldGainsCenterTheDriversPdOnTheMeasuredState)
     EXPECT_DOUBLE_EQ(
         c.kp[j] * (c.q_des[j] - now.q[j]) + c.kd[j] * (c.dq_des[j] - now.dq[j]) + c.tau_ff[j], 1.5);
   }
+}
+
+// A policy whose torque hits the limit is not handed the robot: STAND_UP holds the pose.
+TEST(DaemonControlCore, StandUpDoesNotHandOverToASaturatingPolicy) {
+  Rig rig;
+  const std::int64_t t = standUpWithPolicy(rig);
+  publishStandingPolicy(*rig.handoff, t, 2, 30.0);  // beyond the 20 N m torque limit
+  const JointCommands& c = rig.core.tick(sensors(t, legPose(0.0, 0.8, -1.5)));
+  EXPECT_EQ(rig.core.safety().state(), SafetyState::StandUp);
+  EXPECT_EQ(c.mode, ActuatorMode::JointPd);
+  // Once the policy agrees with the robot, the hold hands over.
+  publishStandingPolicy(*rig.handoff, t + kMs, 3);
+  EXPECT_EQ(rig.core.tick(sensors(t + kMs, legPose(0.0, 0.8, -1.5))).mode, ActuatorMode::Mpc);
 }
 
 TEST(DaemonControlCore, AStalePolicyDampsOnceItIsOlderThanTheLimit) {

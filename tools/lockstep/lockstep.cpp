@@ -7,6 +7,7 @@
 
 #include "quadmpc/daemon/daemon_runtime.hpp"
 #include "quadmpc/daemon/mpc_planner.hpp"
+#include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
 #include "quadmpc/sim/sim_config.hpp"
 #include "quadmpc/sim/simulation.hpp"
@@ -17,11 +18,6 @@ namespace {
 using daemon::SafetyState;
 
 constexpr std::int64_t kEpochNs = 1'000'000'000;  // tick times start here (0 means "never")
-
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
 
 std::uint64_t framesSent(daemon::ControlLoop& loop) {
   std::uint64_t n = 0;
@@ -191,7 +187,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     s.state = static_cast<int>(loop.state());
     s.contacts = loop.core().lastEvaluation().contacts;
     s.position = truth.position;
-    s.yaw = yawOf(truth.orientation);
+    s.yaw = dynamics::yawOf(truth.orientation);
     const Eigen::Matrix3d heading =
         Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     s.velocity = heading.transpose() * truth.linear_velocity;

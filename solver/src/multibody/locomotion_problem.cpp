@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
 #include "quadmpc/solver/multibody/residual_contact.hpp"
 
@@ -10,11 +11,6 @@ namespace quadmpc::solver {
 namespace {
 
 using dynamics::Vector3;
-
-double yawOf(const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const double x = q[3], y = q[4], z = q[5], w = q[6];
-  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
-}
 
 Eigen::Vector2d rotate(double yaw, double x, double y) {
   const double c = std::cos(yaw), s = std::sin(yaw);
@@ -198,7 +194,7 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
 
   // The commanded base path: heading-frame velocity integrated from x0 (knot k at time k·dt).
   const double dt = settings_.dt;
-  const double yaw0 = yawOf(x0.head(nq));
+  const double yaw0 = dynamics::yawOf(Eigen::Quaterniond(x0[6], x0[3], x0[4], x0[5]));
   auto base_yaw = [&](int k) { return yaw0 + cmd.yaw_rate * dt * k; };
   auto base_xy = [&](int k) {
     Eigen::Vector2d p = x0.head<2>();

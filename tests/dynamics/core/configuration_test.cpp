@@ -62,6 +62,20 @@ class ConfigurationOnRobots : public ::testing::TestWithParam<std::string> {
   }
 };
 
+// Z-Y-X Euler angles: the yaw of Rz(a)·Ry(b)·Rx(c) is a, for any pitch short of ±90°.
+TEST(Configuration, YawIsTheZYXEulerYaw) {
+  for (double a : {-3.0, -1.2, 0.0, 0.4, 2.9}) {
+    for (double b : {-1.2, 0.0, 0.7}) {
+      for (double c : {-2.0, 0.0, 0.3}) {
+        const Eigen::Quaterniond q = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
+                                     Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+                                     Eigen::AngleAxisd(c, Eigen::Vector3d::UnitX());
+        EXPECT_NEAR(qd::yawOf(q), a, 1e-12) << a << " " << b << " " << c;
+      }
+    }
+  }
+}
+
 TEST_P(ConfigurationOnRobots, DifferenceUndoesIntegrate) {
   const qd::Model m = model();
   std::mt19937 rng(4);

@@ -3,6 +3,8 @@
 // as Pinocchio does (the base moves along a constant body twist during integration).
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "quadmpc/dynamics/model.hpp"
 
 namespace quadmpc::dynamics {
@@ -29,5 +31,8 @@ void normalize(const Model& model, Eigen::Ref<VectorX> q);
 // A random configuration: base position in [-1, 1]^3, uniform orientation, joints uniform
 // within their limits (within [-pi, pi] where a joint is unlimited).
 VectorX randomConfiguration(const Model& model, std::mt19937& rng);
+// The heading of an orientation: its rotation about the world z axis (Z-Y-X Euler yaw), in
+// (-pi, pi]. For a free-flyer q, the quaternion is Eigen::Quaterniond(q[6], q[3], q[4], q[5]).
+double yawOf(const Eigen::Quaterniond& orientation);
 
 }  // namespace quadmpc::dynamics
