@@ -113,6 +113,9 @@ TEST(SimOptions, ParsesTheCommandLine) {
   EXPECT_EQ(o.out_dir, "d");
   EXPECT_EQ(o.scenario_path, "s.yaml");
   EXPECT_EQ(o.bus_overrides, (std::vector<std::string>{"FL=udp://127.0.0.1:1", "FR=vcan1"}));
+  EXPECT_EQ(o.max_catch_up_s, 0.005);
+  EXPECT_EQ(parse_sim_options({"--config", "c", "--max-catch-up", "0"}).max_catch_up_s, 0.0);
+  EXPECT_THROW(parse_sim_options({"--config", "c", "--max-catch-up", "-0.1"}), UsageError);
   EXPECT_TRUE(parse_sim_options({"--help"}).help);
   EXPECT_THROW(parse_sim_options({}), UsageError);
   EXPECT_THROW(parse_sim_options({"--config"}), UsageError);

@@ -3,6 +3,7 @@
 // a clean stop on SIGTERM.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "quadmpc/dds/command_input.hpp"
 #include "quadmpc/dds/conversions.hpp"
 #include "quadmpc/dds/participant.hpp"
 #include "quadmpc/dds/reader.hpp"
@@ -297,6 +299,69 @@ events:
   }
   EXPECT_NEAR(before, test::kTrunkHalfHeight, 0.003);
   EXPECT_GT(highest_after, before + 0.01);
+}
+
+// A stall of the whole machine (here SIGSTOP; on this VM its host pausing the vCPUs) stops the
+// controller too. By default the simulated world pauses with it: the IMU's stamps, simulated
+// time on the sim's clock, fall behind the wall clock by the stall. Told to catch up, the
+// simulator fast-forwards instead and the stamps come back to the wall clock.
+TEST_F(SimProgram, AMachineStallPausesTheWorldUnlessToldToCatchUp) {
+  const dds::Participant participant(static_cast<dds_domainid_t>(domain_));
+  dds::Topic<dds::msg::Imu> imu_topic(participant, dds::topics::kImu);
+  for (const bool catch_up : {false, true}) {
+    SCOPED_TRACE(catch_up ? "--max-catch-up 10" : "default");
+    dds::Reader<dds::msg::Imu> reader(participant, imu_topic, dds::Qos::telemetry(4000));
+    std::vector<std::string> extra{"--duration", "2.5"};
+    if (catch_up) extra.insert(extra.end(), {"--max-catch-up", "10"});
+    test::SimProcess sim(command(extra));
+    std::vector<std::pair<std::int64_t, std::int64_t>> lag;  // (arrival, arrival - stamp)
+    dds::Sample<dds::msg::Imu> imu;
+    auto drain = [&] {
+      while (reader.take(imu).value()) {
+        const std::int64_t now = dds::monotonic_now_ns();
+        lag.emplace_back(now, now - stamp_ns(imu->header.stamp));
+      }
+    };
+    const auto give_up = std::chrono::steady_clock::now() + 30s;
+    while (lag.empty() && std::chrono::steady_clock::now() < give_up) {
+      drain();
+      std::this_thread::sleep_for(2ms);
+    }
+    ASSERT_FALSE(lag.empty()) << "no IMU sample";
+    const auto drain_for = [&](std::chrono::milliseconds d) {
+      const auto until = std::chrono::steady_clock::now() + d;
+      while (std::chrono::steady_clock::now() < until) {
+        drain();
+        std::this_thread::sleep_for(2ms);
+      }
+    };
+    drain_for(800ms);
+    const std::int64_t stopped = dds::monotonic_now_ns();
+    sim.signal(SIGSTOP);
+    std::this_thread::sleep_for(400ms);
+    sim.signal(SIGCONT);
+    const std::int64_t resumed = dds::monotonic_now_ns();
+    while (sim.running() && std::chrono::steady_clock::now() < give_up) drain_for(10ms);
+    drain();
+    ASSERT_EQ(sim.wait(5s), 0);
+    // Medians over windows clear of the stall, so the host's own short pauses do not count.
+    const auto median_lag_s = [&](std::int64_t from, std::int64_t to) {
+      std::vector<std::int64_t> in;
+      for (const auto& [at, l] : lag)
+        if (at >= from && at < to) in.push_back(l);
+      if (in.empty()) return std::nan("");
+      std::nth_element(in.begin(), in.begin() + in.size() / 2, in.end());
+      return static_cast<double>(in[in.size() / 2]) * 1e-9;
+    };
+    const double before = median_lag_s(stopped - 500'000'000, stopped - 50'000'000);
+    const double after = median_lag_s(resumed + 300'000'000, resumed + 800'000'000);
+    ASSERT_TRUE(std::isfinite(before) && std::isfinite(after)) << lag.size() << " samples";
+    if (catch_up) {
+      EXPECT_LT(std::abs(after - before), 0.1) << before << " s before, " << after << " s after";
+    } else {
+      EXPECT_GT(after - before, 0.3) << before << " s before, " << after << " s after";
+    }
+  }
 }
 
 TEST_F(SimProgram, StopsCleanlyOnSigint) {

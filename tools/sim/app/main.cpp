@@ -38,10 +38,11 @@ int main(int argc, char** argv) {
     const RunSummary s = run_simulator(options, g_stop);
     std::fprintf(stderr,
                  "quadmpc-sim: %lld steps, %.3f s simulated in %.3f s (real-time factor %.2f), "
-                 "%lld late steps (worst %.3f ms)\n",
+                 "%lld late steps (worst %.3f ms), %lld machine stalls paused the world for "
+                 "%.3f s\n",
                  s.steps, s.sim_time_s, s.wall_time_s,
                  s.wall_time_s > 0 ? s.sim_time_s / s.wall_time_s : 0.0, s.late_steps,
-                 s.max_lateness_s * 1e3);
+                 s.max_lateness_s * 1e3, s.pauses, s.paused_s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quadmpc-sim: %s\n", e.what());
     return 1;

@@ -16,6 +16,10 @@ options:
   --config FILE       robot config with buses:, motors:, robot: and simulator: sections
   --scenario FILE     timed events (pushes, payload, motor faults, frame loss, commands, stop)
   --fast              run as fast as possible instead of in real time
+  --max-catch-up S    in real time, when the machine stalls the simulator by more than S
+                      seconds (default 0.005), the simulated world pauses with it instead of
+                      fast-forwarding on commands the controller could not update; 0 never
+                      catches up, a large value always does
   --duration S        stop after S seconds of simulated time
   --priority N        run at SCHED_FIFO priority N (1..99) where permitted, so a loaded
                       machine does not delay the simulated robot (below the daemon's control
@@ -29,12 +33,13 @@ Stops cleanly on SIGINT and SIGTERM. Exit status: 0 done, 1 error, 2 bad command
 }
 
 namespace {
-double parse_seconds(const std::string& text) {
+double parse_seconds(const std::string& option, const std::string& text, bool zero_allowed) {
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) ||
-      value <= 0.0) {
-    throw UsageError("--duration: expected a positive number of seconds, got '" + text + "'");
+      value < 0.0 || (value == 0.0 && !zero_allowed)) {
+    throw UsageError(option + ": expected a " + (zero_allowed ? "non-negative" : "positive") +
+                     " number of seconds, got '" + text + "'");
   }
   return value;
 }
@@ -57,7 +62,9 @@ SimOptions parse_sim_options(const std::vector<std::string>& args) {
     } else if (arg == "--fast") {
       options.fast = true;
     } else if (arg == "--duration") {
-      options.duration_s = parse_seconds(value());
+      options.duration_s = parse_seconds(arg, value(), false);
+    } else if (arg == "--max-catch-up") {
+      options.max_catch_up_s = parse_seconds(arg, value(), true);
     } else if (arg == "--priority") {
       const std::string& text = value();
       int n = 0;

@@ -128,6 +128,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   }
 
   const std::int64_t dt_ns = static_cast<std::int64_t>(std::llround(sim.timestep() * 1e9));
+  const std::int64_t catch_up_ns = static_cast<std::int64_t>(options.max_catch_up_s * 1e9);
   const std::int64_t epoch_ns = clock_ns(CLOCK_MONOTONIC);
   std::int64_t start_ns = epoch_ns;  // wall time of simulated time 0 (moves after a stall)
   RunSummary summary;
@@ -152,9 +153,13 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
         ++summary.late_steps;
         summary.max_lateness_s =
             std::max(summary.max_lateness_s, static_cast<double>(now - deadline) * 1e-9);
-        // After a stall (a debugger, a swapped-out VM) carry on from now instead of racing to
+        // After a stall (a paused VM, a debugger) carry on from now instead of racing to
         // catch up, which would feed the controller a burst of fast-forwarded physics.
-        if (now - deadline > 100 * dt_ns) start_ns = now - k * dt_ns;
+        if (now - deadline > catch_up_ns) {
+          ++summary.pauses;
+          summary.paused_s += static_cast<double>(now - deadline) * 1e-9;
+          start_ns = now - k * dt_ns;
+        }
       } else {
         serve_until(sim, fds, deadline, stop);
       }

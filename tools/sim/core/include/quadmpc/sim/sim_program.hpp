@@ -18,6 +18,11 @@ struct SimOptions {
   std::string config_path;
   std::optional<std::string> scenario_path;
   bool fast = false;
+  // Real-time mode: the most the simulator fast-forwards to catch up with the wall clock. A
+  // longer stall (this VM's host pauses it for 20-130 ms) means the machine stopped both the
+  // simulator and the controller: the world pauses with them, as it would for a simulator
+  // whose real-time factor drops, instead of moving on commands nobody could update.
+  double max_catch_up_s = 0.005;
   int priority = 0;  // SCHED_FIFO priority, 0: normal scheduling
   std::optional<double> duration_s;
   std::optional<std::string> out_dir;
@@ -35,6 +40,8 @@ struct RunSummary {
   double wall_time_s = 0.0;
   long long late_steps = 0;     // real-time mode: steps that ended after their deadline
   double max_lateness_s = 0.0;  // the worst of them
+  long long pauses = 0;         // stalls beyond max_catch_up_s, during which the world paused
+  double paused_s = 0.0;        // their total
 };
 
 // Runs until the duration, the scenario's end, or `stop` turns true (signal handlers set it).
