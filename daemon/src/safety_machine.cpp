@@ -102,8 +102,13 @@ bool SafetyMachine::findFault(const SafetyInputs& in, bool mpc_active, Fault& fa
     const std::int64_t silence = in.now_ns - in.motors[m].last_reply_ns;
     if (silence > config_.motor_timeout_ns) {
       fault = {TransitionReason::MotorTimeout, m};
-      std::snprintf(text, text_size, "motor %d silent for %lld us", m,
-                    static_cast<long long>(silence / 1000));
+      if (in.motors[m].last_reply_ns == 0) {
+        // Typically a stand request in the first milliseconds after start: say so plainly.
+        std::snprintf(text, text_size, "motor %d has not answered yet", m);
+      } else {
+        std::snprintf(text, text_size, "motor %d silent for %lld us", m,
+                      static_cast<long long>(silence / 1000));
+      }
       return true;
     }
   }

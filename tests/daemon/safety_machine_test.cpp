@@ -278,6 +278,17 @@ TEST(DaemonSafetyMachine, FaultTextNamesTheCause) {
   const auto log = drain(m);
   ASSERT_EQ(log.size(), 1u);
   EXPECT_STREQ(log[0].text, "motor 7 silent for 12000 us");
+
+  // A stand request before a motor has ever answered (just after start) says so.
+  SafetyMachine fresh(testConfig());
+  SafetyInputs early = healthy(20 * kMs);
+  early.motors[0].last_reply_ns = 0;
+  early.request = SafetyRequest::StandUp;
+  fresh.step(early);
+  const auto refused = drain(fresh);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].reason, TransitionReason::Refused);
+  EXPECT_STREQ(refused[0].text, "motor 0 has not answered yet");
 }
 
 TEST(DaemonSafetyMachine, TheFirstFaultInPriorityOrderIsTheReason) {

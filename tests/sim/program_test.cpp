@@ -356,10 +356,29 @@ TEST_F(SimProgram, AMachineStallPausesTheWorldUnlessToldToCatchUp) {
     const double before = median_lag_s(stopped - 500'000'000, stopped - 50'000'000);
     const double after = median_lag_s(resumed + 300'000'000, resumed + 800'000'000);
     ASSERT_TRUE(std::isfinite(before) && std::isfinite(after)) << lag.size() << " samples";
+    // DIR/sim_clock.csv: the wall clock of simulated time, a row at the start and per pause.
+    std::ifstream clock_csv(out_ / "sim_clock.csv");
+    std::string line;
+    std::getline(clock_csv, line);
+    EXPECT_EQ(line, "t,monotonic_s");
+    std::vector<std::pair<double, double>> rows;  // (monotonic s, its offset from sim time)
+    double t = 0.0, monotonic = 0.0;
+    char comma = 0;
+    while (clock_csv >> t >> comma >> monotonic) rows.emplace_back(monotonic, monotonic - t);
+    ASSERT_FALSE(rows.empty());
+    double paused_in_stall = 0.0;  // what the rows say the world paused around our stall
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i].first * 1e9 >= static_cast<double>(stopped) &&
+          rows[i].first * 1e9 < static_cast<double>(resumed) + 0.3e9)
+        paused_in_stall += rows[i].second - rows[i - 1].second;
+    }
     if (catch_up) {
       EXPECT_LT(std::abs(after - before), 0.1) << before << " s before, " << after << " s after";
+      EXPECT_EQ(rows.size(), 1u);
     } else {
       EXPECT_GT(after - before, 0.3) << before << " s before, " << after << " s after";
+      EXPECT_GT(paused_in_stall, 0.35);
+      EXPECT_LT(paused_in_stall, 0.4 + 0.3);
     }
   }
 }

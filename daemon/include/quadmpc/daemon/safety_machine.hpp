@@ -56,7 +56,7 @@ struct TransitionRecord {
 enum class SafetyRequest : std::uint8_t { None, StandUp, Locomote, Stand, SitDown, Reset };
 
 struct MotorHealth {
-  std::int64_t last_reply_ns = 0;  // CLOCK_MONOTONIC of the last feedback frame
+  std::int64_t last_reply_ns = 0;  // CLOCK_MONOTONIC of the last feedback frame, 0: none yet
   std::uint8_t error_code = 0;     // the motor's error/state code, 0 = fine
   double temperature_c = 25.0;     // the hotter of the motor's and the driver's
 };

@@ -92,13 +92,24 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   DdsCommandSink commands(participant);
 
   std::unique_ptr<GroundTruthCsv> csv;
+  // The wall clock of simulated time: a row at the start and after each pause, so tools can map
+  // the sim's stamps onto the daemon's CLOCK_MONOTONIC exactly (tools/demo-report).
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> clock_csv(nullptr, &std::fclose);
   const std::int64_t epoch_realtime_ns = clock_ns(CLOCK_REALTIME);
   if (options.out_dir) {
     std::filesystem::create_directories(*options.out_dir);
     csv =
         std::make_unique<GroundTruthCsv>(*options.out_dir + "/ground_truth.csv", config.robot.feet);
     sim.start_candump_logs(*options.out_dir, static_cast<double>(epoch_realtime_ns) * 1e-9);
+    const std::string clock_path = *options.out_dir + "/sim_clock.csv";
+    clock_csv.reset(std::fopen(clock_path.c_str(), "w"));
+    if (!clock_csv) throw std::runtime_error("cannot write " + clock_path);
+    std::fputs("t,monotonic_s\n", clock_csv.get());
   }
+  const auto record_clock = [&](double t, std::int64_t monotonic_ns) {
+    if (clock_csv)
+      std::fprintf(clock_csv.get(), "%.6f,%.9f\n", t, static_cast<double>(monotonic_ns) * 1e-9);
+  };
 
   std::unique_ptr<PngFrames> frames;
   if (scenario && scenario->has_render_events()) {
@@ -131,6 +142,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   const std::int64_t catch_up_ns = static_cast<std::int64_t>(options.max_catch_up_s * 1e9);
   const std::int64_t epoch_ns = clock_ns(CLOCK_MONOTONIC);
   std::int64_t start_ns = epoch_ns;  // wall time of simulated time 0 (moves after a stall)
+  record_clock(0.0, epoch_ns);
   RunSummary summary;
   long long k = 0;
   while (!stop.load()) {
@@ -159,6 +171,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
           ++summary.pauses;
           summary.paused_s += static_cast<double>(now - deadline) * 1e-9;
           start_ns = now - k * dt_ns;
+          record_clock(sim.time(), now);
         }
       } else {
         serve_until(sim, fds, deadline, stop);
@@ -169,6 +182,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   summary.sim_time_s = sim.time();
   summary.wall_time_s = static_cast<double>(clock_ns(CLOCK_MONOTONIC) - epoch_ns) * 1e-9;
   if (csv) csv->flush();
+  clock_csv.reset();
   sim.flush_logs();
   return summary;
 }
