@@ -138,7 +138,9 @@ bool SafetyMachine::findFault(const SafetyInputs& in, bool mpc_active, Fault& fa
                   static_cast<int>(config_.max_tilt_rad * 1000.0));
     return true;
   }
-  if (in.solver_failure) {
+  // Outside STAND and LOCOMOTE the solver only prepares the handover: a failed solve there
+  // holds the handover back (below) and the planner restarts cold, without damping a stand-up.
+  if (mpc_active && in.solver_failure) {
     fault = {TransitionReason::SolverFailure, -1};
     std::snprintf(text, text_size, "solver NaN or divergence");
     return true;
@@ -213,7 +215,7 @@ const SafetyOutput& SafetyMachine::step(const SafetyInputs& in) {
         if (in.request == SafetyRequest::SitDown) {
           enter(SafetyState::SitDown, TransitionReason::OperatorRequest, -1, "sit down", in);
         } else if (in.now_ns - entered_ns_ >= config_.stand_up_duration_ns && in.policy_available &&
-                   !in.policy_saturated) {
+                   !in.policy_saturated && !in.solver_failure) {
           enter(SafetyState::Stand, TransitionReason::StandUpComplete, -1, "standing", in);
         }
         break;

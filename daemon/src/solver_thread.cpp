@@ -78,12 +78,11 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     const bool ok = planner->plan(*estimate, command, slot);
     pacing.solved(started, monotonicNowNs());
     const PlanStats& st = planner->stats();
-    if (ok) {
-      shared.policy.handoff.publish();
-    } else {
-      // A NaN or Inf never reaches the control thread; the safety machine damps.
-      shared.policy.solver_failure.store(true);
-    }
+    // A NaN or Inf never reaches the control thread. The flag says whether the latest solve
+    // failed: while the MPC drives, the safety machine damps on it (and stays in DAMPING);
+    // during the stand-up it holds the handover back until a solve succeeds again.
+    if (ok) shared.policy.handoff.publish();
+    shared.policy.solver_failure.store(!ok);
     r.seq = st.seq;
     r.t_ns = estimate->t_ns;
     r.solve_ns = static_cast<std::int64_t>(st.solve_s * 1e9);

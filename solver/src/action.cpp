@@ -18,6 +18,8 @@ ActionDataAbstract::ActionDataAbstract(const ActionModelAbstract& model) {
   Luu = Eigen::MatrixXd::Zero(nu, nu);
   Lxu = Eigen::MatrixXd::Zero(ndx, nu);
   r = Eigen::VectorXd::Zero(model.nr());
+  cost_support = DerivativeSupport::all(ndx);
+  ownScratchFor(model);
 }
 
 ActionModelAbstract::ActionModelAbstract(std::shared_ptr<const StateAbstract> state, int nu, int nr)
@@ -52,6 +54,8 @@ void ActionModelAbstract::calcAndDiff(ActionDataAbstract& data, ConstVectorRef x
 std::shared_ptr<ActionDataAbstract> ActionModelAbstract::createData() const {
   return std::make_shared<ActionDataAbstract>(*this);
 }
+
+void ActionModelAbstract::reserveScratch(Scratch&) const {}
 
 void ActionModelAbstract::setControlBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
   if (lb.size() != nu_ || ub.size() != nu_) {

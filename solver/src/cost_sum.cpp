@@ -6,11 +6,18 @@
 namespace quadmpc::solver {
 
 CostSumData::CostSumData(const CostSum& model, DataCollectorAbstract* shared)
-    : Lx(Eigen::VectorXd::Zero(model.state().ndx())),
-      Lu(Eigen::VectorXd::Zero(model.nu())),
-      Lxx(Eigen::MatrixXd::Zero(model.state().ndx(), model.state().ndx())),
-      Luu(Eigen::MatrixXd::Zero(model.nu(), model.nu())),
-      Lxu(Eigen::MatrixXd::Zero(model.state().ndx(), model.nu())) {
+    : CostSumData(model, shared,
+                  CostDerivativeTargets{&own_.Lx, &own_.Lu, &own_.Lxx, &own_.Luu, &own_.Lxu}) {}
+
+CostSumData::CostSumData(const CostSum& model, DataCollectorAbstract* shared,
+                         const CostDerivativeTargets& targets)
+    : Lx(*targets.Lx), Lu(*targets.Lu), Lxx(*targets.Lxx), Luu(*targets.Luu), Lxu(*targets.Lxu) {
+  const int ndx = model.state().ndx(), nu = model.nu();
+  Lx = Eigen::VectorXd::Zero(ndx);
+  Lu = Eigen::VectorXd::Zero(nu);
+  Lxx = Eigen::MatrixXd::Zero(ndx, ndx);
+  Luu = Eigen::MatrixXd::Zero(nu, nu);
+  Lxu = Eigen::MatrixXd::Zero(ndx, nu);
   terms.reserve(static_cast<std::size_t>(model.size()));
   for (int i = 0; i < model.size(); ++i) terms.push_back(model.term(i).cost->createData(shared));
 }
@@ -123,6 +130,11 @@ void CostSum::addWeighted(double w, const CostData& d, CostSumData& data) const 
 
 std::unique_ptr<CostSumData> CostSum::createData(DataCollectorAbstract* shared) const {
   return std::make_unique<CostSumData>(*this, shared);
+}
+
+std::unique_ptr<CostSumData> CostSum::createData(DataCollectorAbstract* shared,
+                                                 const CostDerivativeTargets& targets) const {
+  return std::make_unique<CostSumData>(*this, shared, targets);
 }
 
 }  // namespace quadmpc::solver

@@ -17,6 +17,8 @@ DifferentialActionDataAbstract::DifferentialActionDataAbstract(
   Lxx = Eigen::MatrixXd::Zero(ndx, ndx);
   Luu = Eigen::MatrixXd::Zero(nu, nu);
   Lxu = Eigen::MatrixXd::Zero(ndx, nu);
+  cost_support = DerivativeSupport::all(ndx);
+  ownScratchFor(model);
 }
 
 DifferentialActionModelAbstract::DifferentialActionModelAbstract(
@@ -45,6 +47,8 @@ void DifferentialActionModelAbstract::calcAndDiff(DifferentialActionDataAbstract
   calc(data, x, u);
   calcDiff(data, x, u);
 }
+
+void DifferentialActionModelAbstract::reserveScratch(Scratch&) const {}
 
 std::shared_ptr<DifferentialActionDataAbstract> DifferentialActionModelAbstract::createData()
     const {

@@ -8,7 +8,8 @@ DifferentialActionDataCosted::DifferentialActionDataCosted(
     const DifferentialActionModelCosted& model)
     : DifferentialActionDataAbstract(model),
       dynamics(model.dynamics().createData()),
-      costs(model.costs().createData(dynamics.get())) {}
+      costs(model.costs().createData(dynamics.get(),
+                                     CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {}
 
 DifferentialActionModelCosted::DifferentialActionModelCosted(
     std::shared_ptr<const DifferentialDynamicsAbstract> dynamics, std::shared_ptr<CostSum> costs)
@@ -39,22 +40,14 @@ void DifferentialActionModelCosted::calc(DifferentialActionDataAbstract& data,
   d.cost = d.costs->cost;
 }
 
-void DifferentialActionModelCosted::copyCostDerivatives(DifferentialActionDataCosted& d) const {
-  d.Lx = d.costs->Lx;
-  d.Lu = d.costs->Lu;
-  d.Lxx = d.costs->Lxx;
-  d.Luu = d.costs->Luu;
-  d.Lxu = d.costs->Lxu;
-}
-
 void DifferentialActionModelCosted::calcDiff(DifferentialActionDataAbstract& data, ConstVectorRef x,
                                              ConstVectorRef u) const {
   auto& d = static_cast<DifferentialActionDataCosted&>(data);
   dynamics_->calcDiff(*d.dynamics, x, u);
   d.Fx = d.dynamics->Fx;
   d.Fu = d.dynamics->Fu;
-  costs_->calcDiff(*d.costs, x, u);
-  copyCostDerivatives(d);
+  costs_->calcDiff(*d.costs, x, u);  // into d.Lx … d.Lxx (the cost data's targets)
+  d.cost_support = d.costs->written;
 }
 
 void DifferentialActionModelCosted::calcDiff(DifferentialActionDataAbstract& data,
@@ -63,7 +56,7 @@ void DifferentialActionModelCosted::calcDiff(DifferentialActionDataAbstract& dat
   d.Fx.setZero();
   d.Fu.setZero();
   costs_->calcDiff(*d.costs, x, zeroControl());
-  copyCostDerivatives(d);
+  d.cost_support = d.costs->written;
 }
 
 std::shared_ptr<DifferentialActionDataAbstract> DifferentialActionModelCosted::createData() const {

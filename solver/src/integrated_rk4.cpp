@@ -33,6 +33,19 @@ IntegratedActionDataRK4::IntegratedActionDataRK4(const IntegratedActionModelRK4&
   Jdx = Eigen::MatrixXd::Zero(ndx, ndx);
   tmp_xx = Eigen::MatrixXd::Zero(ndx, ndx);
   tmp_xu = Eigen::MatrixXd::Zero(ndx, nu);
+  // The stages work in this knot's scratch (model.reserveScratch reserved their entries).
+  if (scratch) {
+    for (auto& stage : differential) stage->lendScratch(*scratch);
+  }
+}
+
+void IntegratedActionModelRK4::reserveScratch(Scratch& scratch) const {
+  differential_->reserveScratch(scratch);
+}
+
+void IntegratedActionModelRK4::lendToStages(IntegratedActionDataRK4& d) {
+  if (!d.scratch) return;
+  for (auto& stage : d.differential) stage->scratch = d.scratch;
 }
 
 IntegratedActionModelRK4::IntegratedActionModelRK4(
@@ -47,6 +60,7 @@ IntegratedActionModelRK4::IntegratedActionModelRK4(
 void IntegratedActionModelRK4::calc(ActionDataAbstract& data, ConstVectorRef x,
                                     ConstVectorRef u) const {
   auto& d = static_cast<IntegratedActionDataRK4&>(data);
+  lendToStages(d);
   const int nv = state().nv();
   d.cost = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -69,6 +83,7 @@ void IntegratedActionModelRK4::calc(ActionDataAbstract& data, ConstVectorRef x,
 
 void IntegratedActionModelRK4::calc(ActionDataAbstract& data, ConstVectorRef x) const {
   auto& d = static_cast<IntegratedActionDataRK4&>(data);
+  lendToStages(d);
   differential_->calc(*d.differential[0], x);
   d.xnext = x;
   d.cost = d.differential[0]->cost;
@@ -77,6 +92,7 @@ void IntegratedActionModelRK4::calc(ActionDataAbstract& data, ConstVectorRef x) 
 void IntegratedActionModelRK4::calcDiff(ActionDataAbstract& data, ConstVectorRef x,
                                         ConstVectorRef u) const {
   auto& d = static_cast<IntegratedActionDataRK4&>(data);
+  lendToStages(d);
   const int nv = state().nv();
   d.Lx.setZero();
   d.Lu.setZero();
@@ -137,6 +153,7 @@ void IntegratedActionModelRK4::calcDiff(ActionDataAbstract& data, ConstVectorRef
 
 void IntegratedActionModelRK4::calcDiff(ActionDataAbstract& data, ConstVectorRef x) const {
   auto& d = static_cast<IntegratedActionDataRK4&>(data);
+  lendToStages(d);
   auto& dd = *d.differential[0];
   differential_->calcDiff(dd, x);
   setTerminalDerivatives(d, dd);

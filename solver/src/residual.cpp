@@ -25,11 +25,7 @@ std::unique_ptr<ResidualData> ResidualModelAbstract::createData(
 }
 
 DerivativeSupport ResidualModelAbstract::derivativeSupport() const {
-  DerivativeSupport all;
-  all.x_block = state().ndx();
-  all.u = true;
-  all.xu = true;
-  return all;
+  return DerivativeSupport::all(state().ndx());
 }
 
 void ResidualModelAbstract::gaussNewton(const ResidualData& R, const ActivationData& A,
@@ -60,9 +56,22 @@ void ResidualState::calc(ResidualData& data, ConstVectorRef x, ConstVectorRef) c
   state().diff(xref_, x, data.r);
 }
 
+std::unique_ptr<ResidualData> ResidualState::createData(DataCollectorAbstract* shared) const {
+  auto data = ResidualModelAbstract::createData(shared);
+  // Outside the state's dense block Rx is constant (identity): written once here, and calcDiff
+  // refreshes the block only.
+  state().Jdiff(xref_, xref_, data->Rx, data->Rx, Jacobian::kSecond);
+  return data;
+}
+
 void ResidualState::calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef) const {
   // Only ∂(x ⊖ xref)/∂x is needed; the first-argument Jacobian is unused.
-  state().Jdiff(xref_, x, data.Rx, data.Rx, Jacobian::kSecond);
+  const int nb = state().jacobianDenseBlock();
+  if (nb >= state().ndx()) {
+    state().Jdiff(xref_, x, data.Rx, data.Rx, Jacobian::kSecond);
+  } else {
+    state().JdiffDenseBlock(xref_, x, data.Rx.topLeftCorner(nb, nb), Jacobian::kSecond);
+  }
 }
 
 void ResidualState::gaussNewton(const ResidualData& R, const ActivationData& A, CostData& c) const {
@@ -105,9 +114,13 @@ void ResidualControl::calc(ResidualData& data, ConstVectorRef, ConstVectorRef u)
   data.r.noalias() = u - uref_;
 }
 
-void ResidualControl::calcDiff(ResidualData& data, ConstVectorRef, ConstVectorRef) const {
-  data.Ru.setIdentity();
+std::unique_ptr<ResidualData> ResidualControl::createData(DataCollectorAbstract* shared) const {
+  auto data = ResidualModelAbstract::createData(shared);
+  data->Ru.setIdentity();  // constant: calcDiff has nothing to write
+  return data;
 }
+
+void ResidualControl::calcDiff(ResidualData&, ConstVectorRef, ConstVectorRef) const {}
 
 // The x derivatives and Luu's off-diagonal keep their initial zeros (derivativeSupport).
 void ResidualControl::gaussNewton(const ResidualData&, const ActivationData& A, CostData& c) const {

@@ -16,12 +16,20 @@ ShootingProblem::ShootingProblem(Eigen::VectorXd x0, std::vector<ModelPtr> runni
     throw std::invalid_argument("ShootingProblem: x0 has size " + std::to_string(x0_.size()) +
                                 ", the state has nx = " + std::to_string(terminal_->state().nx()));
   }
+  scratch_.push_back(std::make_unique<Scratch>());
   running_data_.reserve(running_.size());
   for (const auto& model : running_) {
     checkModel(model);
     running_data_.push_back(model->createData());
+    adopt(*model, *running_data_.back());
   }
   terminal_data_ = terminal_->createData();
+  adopt(*terminal_, *terminal_data_);
+}
+
+void ShootingProblem::adopt(const ActionModelAbstract& model, ActionDataAbstract& data) {
+  for (auto& scratch : scratch_) model.reserveScratch(*scratch);
+  data.lendScratch(*scratch_.front());
 }
 
 void ShootingProblem::checkModel(const ModelPtr& model) const {
@@ -50,6 +58,12 @@ int ShootingProblem::nuMax() const {
 
 void ShootingProblem::setThreads(int threads) {
   if (threads < 1) throw std::invalid_argument("setThreads: need at least one thread");
+  while (static_cast<int>(scratch_.size()) < threads) {
+    auto scratch = std::make_unique<Scratch>();
+    for (const auto& model : running_) model->reserveScratch(*scratch);
+    terminal_->reserveScratch(*scratch);
+    scratch_.push_back(std::move(scratch));
+  }
   threads_ = threads;
 }
 
@@ -67,6 +81,7 @@ void ShootingProblem::setRunningModel(int k, ModelPtr model, DataPtr data) {
     // The solvers size their per-knot buffers by nu at construction.
     throw std::invalid_argument("setRunningModel: the new model has a different nu");
   }
+  adopt(*model, *data);
   running_[i] = std::move(model);
   running_data_[i] = std::move(data);
 }
@@ -82,6 +97,7 @@ void ShootingProblem::setTerminalModel(ModelPtr model, DataPtr data) {
   if (model->state().nx() != x0_.size()) {
     throw std::invalid_argument("setTerminalModel: state dimension differs");
   }
+  adopt(*model, *data);
   terminal_ = std::move(model);
   terminal_data_ = std::move(data);
 }
@@ -114,11 +130,24 @@ double ShootingProblem::evaluate(const std::vector<Eigen::VectorXd>& xs,
     }
   };
   if (threads_ == 1) {
-    for (int k = 0; k < T; ++k) knot(k);
+    Scratch* scratch = scratch_.front().get();
+    for (int k = 0; k < T; ++k) {
+      running_data_[static_cast<std::size_t>(k)]->scratch = scratch;
+      knot(k);
+    }
   } else {
-#pragma omp parallel for schedule(static) num_threads(threads_)
-    for (int k = 0; k < T; ++k) knot(k);
+#pragma omp parallel num_threads(threads_)
+    {
+      // Each thread lends its own scratch to the knots it runs.
+      Scratch* scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())].get();
+#pragma omp for schedule(static)
+      for (int k = 0; k < T; ++k) {
+        running_data_[static_cast<std::size_t>(k)]->scratch = scratch;
+        knot(k);
+      }
+    }
   }
+  terminal_data_->scratch = scratch_.front().get();
   const Eigen::VectorXd& xT = xs.back();
   switch (pass) {
     case Pass::kCalc:

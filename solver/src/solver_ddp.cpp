@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "quadmpc/solver/dense_kernels.hpp"
+#include "scale_on_support.hpp"
 
 namespace quadmpc::solver {
 
@@ -242,11 +243,16 @@ void SolverDDP::computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::Ve
   const int ndx = static_cast<int>(d.Fx.rows());
   const int nu = nu_[i];
   // Only the lower triangles of Qxx and Quu are formed (and read, until they are mirrored).
-  Vxx_[i] = d.Lxx;
-  Vx_[i] = d.Lx;
-  Qxu_[i] = d.Lxu;
-  Quu_[i] = d.Luu;
-  Qu_[i] = d.Lu;
+  if (d.cost_support == DerivativeSupport::all(ndx)) {
+    Vxx_[i] = d.Lxx;
+    Vx_[i] = d.Lx;
+    Qxu_[i] = d.Lxu;
+    Quu_[i] = d.Luu;
+    Qu_[i] = d.Lu;
+  } else {
+    // The knot's cost derivatives are zero outside their support: not read from memory there.
+    detail::copyOnSupport(d.cost_support, d, Vx_[i], Qu_[i], Vxx_[i], Quu_[i], Qxu_[i]);
+  }
   QBlocks Q{Vxx_[i], Qxu_[i], Quu_[i], Vx_[i], Qu_[i]};
   if (use_transition_factors && d.factors.valid) {
     transition_products_.accumulate(d.factors, Vxx_next, Vx_next, Q);

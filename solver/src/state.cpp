@@ -19,6 +19,34 @@ void StateAbstract::multiplyJintegrateDx(ConstVectorRef x, ConstVectorRef dx, Co
   out.noalias() = scratch * A;
 }
 
+void StateAbstract::JdiffDenseBlock(ConstVectorRef x0, ConstVectorRef x1, MatrixRef block,
+                                    Jacobian which) const {
+  if (which == Jacobian::kBoth) throw std::invalid_argument("JdiffDenseBlock: one Jacobian");
+  const int nb = jacobianDenseBlock();
+  if (nb == 0) return;
+  if (nb == ndx_) {
+    Jdiff(x0, x1, block, block, which);
+    return;
+  }
+  Eigen::MatrixXd J(ndx_, ndx_);
+  Jdiff(x0, x1, J, J, which);
+  block = J.topLeftCorner(nb, nb);
+}
+
+void StateAbstract::JintegrateDenseBlocks(ConstVectorRef x, ConstVectorRef dx, MatrixRef Bx,
+                                          MatrixRef Bdx) const {
+  const int nb = jacobianDenseBlock();
+  if (nb == 0) return;
+  if (nb == ndx_) {
+    Jintegrate(x, dx, Bx, Bdx, Jacobian::kBoth);
+    return;
+  }
+  Eigen::MatrixXd Jx(ndx_, ndx_), Jdx(ndx_, ndx_);
+  Jintegrate(x, dx, Jx, Jdx, Jacobian::kBoth);
+  Bx = Jx.topLeftCorner(nb, nb);
+  Bdx = Jdx.topLeftCorner(nb, nb);
+}
+
 StateVector::StateVector(int nx) : StateAbstract(nx, nx, nx, 0) {}
 
 StateVector::StateVector(int nx, int nq, int nv) : StateAbstract(nx, nx, nq, nv) {}

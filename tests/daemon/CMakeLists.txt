@@ -42,7 +42,7 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   add_dependencies(daemon_sim_test quadmpcd quadmpc-sim quadmpc-ctl)
   # The gait tests of the same file (trot, turn, push): see the note above them.
   quadmpc_add_gtest(daemon_sim_gait_test SOURCES daemon_sim_test.cpp
-    LIBS quadmpc::dds Eigen3::Eigen LABELS sim sim-gait host-timing TIMEOUT 240 SERIAL)
+    LIBS quadmpc::dds Eigen3::Eigen LABELS sim sim-gait TIMEOUT 240 SERIAL)
   target_compile_definitions(daemon_sim_gait_test PRIVATE
     QUADMPC_SIM_GAIT_TESTS
     QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>"

@@ -154,6 +154,7 @@ class DaemonWithSim : public ::testing::Test {
         fault_mask_ = status_->fault_mask;
         const auto buses = dds::view(status_->buses);
         bus_rx_ = buses.empty() ? 0 : buses[0].rx_frames;
+        for (const auto& b : buses) bus_rx_ = std::min<std::uint64_t>(bus_rx_, b.rx_frames);
         reasons_.clear();
         for (const auto* r : dds::view(status_->fault_reasons)) reasons_ += std::string(r) + " ";
       }
@@ -221,9 +222,12 @@ class DaemonWithSim : public ::testing::Test {
     argv.insert(argv.end(), args.begin(), args.end());
     return std::make_unique<Child>(argv, (dir_ / "walk.log").string());
   }
-  // stand, then wait for the MPC to hold the robot (STAND).
+  // stand, then wait for the MPC to hold the robot (STAND). The stand request waits for the
+  // motors' first replies: sent before them, it is refused ("has not answered yet"), as it
+  // would be on the robot.
   void standUnderMpc(Child& sim, Child& daemon) {
-    ASSERT_TRUE(waitFor([&] { return have_status_ && have_truth_; }, 30s)) << logs(sim, daemon);
+    ASSERT_TRUE(waitFor([&] { return have_status_ && have_truth_ && bus_rx_ > 100; }, 30s))
+        << logs(sim, daemon);
     ASSERT_EQ(ctl({"stand"}), 0);
     ASSERT_TRUE(waitFor([&] { return mode_ == kModeStand; }, 30s)) << logs(sim, daemon);
   }
@@ -254,7 +258,7 @@ class DaemonWithSim : public ::testing::Test {
   std::uint8_t mode_ = 255;
   std::uint32_t fault_mask_ = 0;
   std::string reasons_;
-  std::uint64_t bus_rx_ = 0;  // frames received on the first bus, from the status
+  std::uint64_t bus_rx_ = 0;  // frames received on the quietest bus, from the status
   double height_ = NAN;
   double solver_rate_ = 0.0;
   double sim_time_ = 0.0;  // simulated time of the newest ground truth (±0.1 s)
@@ -356,11 +360,10 @@ TEST_F(DaemonWithSim, EStopFromQuadmpcCtlDampsAtOnce) {
 #endif  // !QUADMPC_SIM_GAIT_TESTS
 
 #ifdef QUADMPC_SIM_GAIT_TESTS
-// Trot, turn and push as real-time processes. This VM's host stops a vCPU for 50-250 ms now
-// and then (even the 1 kHz thread at SCHED_FIFO 80 sees it), which freezes the controller
-// while the simulated robot trots on and falls: these tests carry the extra label sim-gait,
-// and tools/test runs them only with QUADMPC_HOST_TIMING=1. tests/lockstep checks the same
-// behaviour with tight figures on simulated time, in every run.
+// Trot, turn and push as real-time processes (the extra label sim-gait). This VM's host stops
+// its vCPUs for 20-130 ms about twice a second, the daemon and the simulator together; the
+// simulated world pauses with them (quadmpc-sim --max-catch-up). tests/lockstep checks the
+// controller blacked out while the world moves on, on simulated time.
 TEST_F(DaemonWithSim, TrotsAtHalfAMetrePerSecondFor20Seconds) {
   auto sim = startSim();
   auto daemon = startDaemon();

@@ -178,6 +178,28 @@ TEST(DaemonSafetyMachine, StandUpWaitsForAPolicyThatDoesNotSaturate) {
   EXPECT_EQ(m.step(in).state, SafetyState::Stand);
 }
 
+// During the stand-up the solver only prepares the handover: a failed solve (a NaN seen once
+// in 80 process runs, mid stand-up) holds the handover back instead of damping the joint PD;
+// once the MPC drives, the same failure damps.
+TEST(DaemonSafetyMachine, AFailedSolveHoldsTheHandoverBackAndDampsOnceTheMpcDrives) {
+  SafetyMachine m(testConfig());
+  SafetyInputs in = healthy(0, 0.2);
+  in.request = SafetyRequest::StandUp;
+  m.step(in);
+  in = healthy(5000 * kMs, 1.0);
+  in.solver_failure = true;
+  EXPECT_EQ(m.step(in).state, SafetyState::StandUp);
+  EXPECT_EQ(m.output().mode, ActuatorMode::JointPd);
+  EXPECT_EQ(drain(m).size(), 1u);  // only the stand-up itself was logged
+  EXPECT_EQ(m.step(healthy(5001 * kMs, 1.0)).state, SafetyState::Stand);
+  in = healthy(5002 * kMs, 1.0);
+  in.solver_failure = true;
+  EXPECT_EQ(m.step(in).state, SafetyState::Damping);
+  const auto log = drain(m);
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log.back().reason, TransitionReason::SolverFailure);
+}
+
 TEST(DaemonSafetyMachine, DampingHasZeroStiffnessAndPositiveDamping) {
   SafetyMachine m(testConfig());
   driveTo(m, SafetyState::Damping);
@@ -231,9 +253,11 @@ TEST(DaemonSafetyMachine, EveryFaultDampsFromEveryActiveState) {
       SafetyInputs in = healthy(t + kMs, 0.5);
       f.inject(in);
       m.step(in);
-      // A stale policy and a silent IMU only matter while the MPC drives (STAND, LOCOMOTE).
-      const bool mpc_only =
-          f.reason == TransitionReason::StalePolicy || f.reason == TransitionReason::ImuTimeout;
+      // A stale policy, a silent IMU and a failed solve only matter while the MPC drives
+      // (STAND, LOCOMOTE).
+      const bool mpc_only = f.reason == TransitionReason::StalePolicy ||
+                            f.reason == TransitionReason::ImuTimeout ||
+                            f.reason == TransitionReason::SolverFailure;
       const bool expect_damping =
           !mpc_only || from == SafetyState::Stand || from == SafetyState::Locomote;
       if (!expect_damping) {
@@ -317,7 +341,8 @@ TEST(DaemonSafetyMachine, FaultsInOffRefuseStandUpAndAreLogged) {
     in.request = SafetyRequest::StandUp;
     m.step(in);
     const auto log = drain(m);
-    if (f.reason == TransitionReason::StalePolicy || f.reason == TransitionReason::ImuTimeout) {
+    if (f.reason == TransitionReason::StalePolicy || f.reason == TransitionReason::ImuTimeout ||
+        f.reason == TransitionReason::SolverFailure) {
       // Not watched outside the MPC states: standing up (joint PD) is allowed.
       EXPECT_EQ(m.state(), SafetyState::StandUp);
       continue;

@@ -28,3 +28,5 @@ quadmpc_add_gtest(solver_multibody_transition_factors_test SOURCES
   multibody_transition_factors_test.cpp LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_multibody_cost_support_test SOURCES multibody_cost_support_test.cpp
   LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_multibody_shared_scratch_test SOURCES multibody_shared_scratch_test.cpp
+  LIBS quadmpc::solver)

@@ -57,6 +57,15 @@ int expectDenseSums(ShootingProblem& problem, const std::vector<Eigen::VectorXd>
     EXPECT_LT(relative(data.costs->Lxx, Lxx), 1e-12) << "knot " << k;
     EXPECT_LT(relative(data.costs->Luu, Luu), 1e-12) << "knot " << k;
     EXPECT_LT(relative(data.costs->Lxu, Lxu), 1e-12) << "knot " << k;
+    // The knot's derivatives are the sums times dt everywhere, though the Euler step scales only
+    // where the sums can be nonzero.
+    const ActionDataAbstract& knot_data = problem.runningData(k);
+    const double dt = euler->dt();
+    EXPECT_TRUE(knot_data.Lx == Eigen::VectorXd(data.costs->Lx * dt)) << "knot " << k;
+    EXPECT_TRUE(knot_data.Lu == Eigen::VectorXd(data.costs->Lu * dt)) << "knot " << k;
+    EXPECT_TRUE(knot_data.Lxx == Eigen::MatrixXd(data.costs->Lxx * dt)) << "knot " << k;
+    EXPECT_TRUE(knot_data.Luu == Eigen::MatrixXd(data.costs->Luu * dt)) << "knot " << k;
+    EXPECT_TRUE(knot_data.Lxu == Eigen::MatrixXd(data.costs->Lxu * dt)) << "knot " << k;
     ++checked;
   }
   return checked;

@@ -41,15 +41,14 @@ void expectImpulseDerivatives(int feet, unsigned seed) {
   };
   auto impulses = [&](const Eigen::VectorXd& xx) {
     knot->calc(*data, xx, none);
-    auto& pin = static_cast<ActionDataImpulse&>(*data).multibody.pin;
-    return Eigen::VectorXd(pin.lambda);
+    return Eigen::VectorXd(static_cast<ActionDataImpulse&>(*data).multibody.lambda);
   };
   const Eigen::MatrixXd Fx_fd = manifoldJacobian(*state, next, x);
   const Eigen::MatrixXd dL_fd = manifoldJacobian(*state, impulses, x);
   knot->calcDiff(*data, x, none);
   auto& d = static_cast<ActionDataImpulse&>(*data);
   EXPECT_LT(relativeError(d.Fx, Fx_fd), 1e-5) << "feet " << feet;
-  EXPECT_LT(relativeError(d.multibody.pin.dlambda_dx.topRows(3 * feet), dL_fd), 1e-5)
+  EXPECT_LT(relativeError(d.multibody.pin->dlambda_dx.topRows(3 * feet), dL_fd), 1e-5)
       << "feet " << feet;
   // The impulse-force cost's gradient goes through ∂Λ/∂x.
   const Eigen::VectorXd r = d.costs->terms[0]->residual->r;

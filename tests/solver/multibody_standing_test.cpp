@@ -97,7 +97,7 @@ TEST(SolverMultibodyStanding, FddpConvergesToAStaticPoseCarryingTheWeight) {
   const double weight = dynamics::totalMass(*s.model) * 9.81;
   EXPECT_NEAR(weight, 12.7 * 9.81, 0.05 * weight);  // the robot's description: 12.7 kg
   for (int k = 0; k < 25; ++k) {
-    const auto& lambda = knotData(*s.problem, k).multibody.pin.lambda;
+    const auto& lambda = knotData(*s.problem, k).multibody.lambda;
     Eigen::Vector3d total = Eigen::Vector3d::Zero();
     for (int c = 0; c < 4; ++c) total += lambda.segment<3>(3 * c);
     EXPECT_NEAR(total.z(), weight, 1e-3 * weight) << "knot " << k;

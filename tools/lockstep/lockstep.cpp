@@ -176,8 +176,8 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
         }
       } else {
         ++result.failed_solves;
-        shared->policy.solver_failure.store(true);
       }
+      shared->policy.solver_failure.store(!ok);  // as the daemon's solver thread does
     }
 
     // Record.

@@ -23,7 +23,9 @@ DifferentialActionDataContactFwdDynamics::DifferentialActionDataContactFwdDynami
     : DifferentialActionDataAbstract(model),
       multibody(model.robot(), model.nu()),
       tau(Eigen::VectorXd::Zero(model.state().nv())),
-      costs(model.costs().createData(&multibody)) {
+      // The sums are formed in this data's Lx … Lxu directly.
+      costs(
+          model.costs().createData(&multibody, CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {
   multibody.contacts = &model.contacts();
 }
 
@@ -47,13 +49,26 @@ DifferentialActionModelContactFwdDynamics::DifferentialActionModelContactFwdDyna
   }
 }
 
+void DifferentialActionModelContactFwdDynamics::reserveScratch(Scratch& scratch) const {
+  reserveMultibodyWorkspace(scratch, *model_);
+}
+
+dynamics::Data& DifferentialActionModelContactFwdDynamics::workspace(
+    DifferentialActionDataContactFwdDynamics& d) const {
+  dynamics::Data& pin = multibodyWorkspace(*d.scratch, *model_);
+  d.multibody.pin = &pin;
+  return pin;
+}
+
 void DifferentialActionModelContactFwdDynamics::calc(DifferentialActionDataAbstract& data,
                                                      ConstVectorRef x, ConstVectorRef u) const {
   auto& d = static_cast<DifferentialActionDataContactFwdDynamics&>(data);
   const int nq = state().nq(), nv = state().nv();
+  auto& pin = workspace(d);
   d.tau.tail(nu()) = u;
-  dynamics::contactDynamics(*model_, d.multibody.pin, x.head(nq), x.tail(nv), d.tau, contacts_);
-  d.xout = d.multibody.pin.ddq;
+  dynamics::contactDynamics(*model_, pin, x.head(nq), x.tail(nv), d.tau, contacts_);
+  d.xout = pin.ddq;
+  d.multibody.lambda = pin.lambda;
   costs_->calc(*d.costs, x, u);
   d.cost = d.costs->cost;
 }
@@ -64,8 +79,10 @@ void DifferentialActionModelContactFwdDynamics::calc(DifferentialActionDataAbstr
                                                      ConstVectorRef x) const {
   auto& d = static_cast<DifferentialActionDataContactFwdDynamics&>(data);
   const int nq = state().nq(), nv = state().nv();
+  auto& pin = workspace(d);
   d.tau.setZero();
-  dynamics::contactDynamics(*model_, d.multibody.pin, x.head(nq), x.tail(nv), d.tau, contacts_);
+  dynamics::contactDynamics(*model_, pin, x.head(nq), x.tail(nv), d.tau, contacts_);
+  d.multibody.lambda = pin.lambda;
   d.xout.setZero();
   costs_->calc(*d.costs, x, zeroControl());
   d.cost = d.costs->cost;
@@ -78,12 +95,8 @@ void DifferentialActionModelContactFwdDynamics::costDerivatives(
     costs_->calc(*d.costs, x, u);
     d.cost = d.costs->cost;
   }
-  costs_->calcDiff(*d.costs, x, u);
-  d.Lx = d.costs->Lx;
-  d.Lu = d.costs->Lu;
-  d.Lxx = d.costs->Lxx;
-  d.Luu = d.costs->Luu;
-  d.Lxu = d.costs->Lxu;
+  costs_->calcDiff(*d.costs, x, u);  // into d.Lx … d.Lxx (the cost data's targets)
+  d.cost_support = d.costs->written;
 }
 
 void DifferentialActionModelContactFwdDynamics::dynamicsAndCostDerivatives(
@@ -92,11 +105,12 @@ void DifferentialActionModelContactFwdDynamics::dynamicsAndCostDerivatives(
   auto& d = static_cast<DifferentialActionDataContactFwdDynamics&>(data);
   const int nq = state().nq(), nv = state().nv();
   d.tau.tail(nu()) = u;
-  auto& pin = d.multibody.pin;
+  auto& pin = workspace(d);
   // Only the joints are actuated: ∂a/∂τ is needed for their columns alone.
   dynamics::computeContactDynamicsDerivatives(*model_, pin, x.head(nq), x.tail(nv), d.tau,
                                               contacts_, nv - nu());
   d.xout = pin.ddq;
+  d.multibody.lambda = pin.lambda;
   d.Fx = pin.ddq_dx;
   d.Fu = pin.ddq_dtau.rightCols(nu());
   costDerivatives(d, x, u, with_cost_values);
@@ -111,8 +125,10 @@ void DifferentialActionModelContactFwdDynamics::calcDiff(DifferentialActionDataA
                                                          ConstVectorRef x) const {
   auto& d = static_cast<DifferentialActionDataContactFwdDynamics&>(data);
   const int nq = state().nq(), nv = state().nv();
+  auto& pin = workspace(d);
   d.tau.setZero();
-  dynamics::contactDynamics(*model_, d.multibody.pin, x.head(nq), x.tail(nv), d.tau, contacts_);
+  dynamics::contactDynamics(*model_, pin, x.head(nq), x.tail(nv), d.tau, contacts_);
+  d.multibody.lambda = pin.lambda;
   d.Fx.setZero();
   d.Fu.setZero();
   costDerivatives(d, x, zeroControl(), false);

@@ -17,8 +17,20 @@ const StateMultibody& checkedState(const std::shared_ptr<const StateMultibody>& 
 ActionDataImpulse::ActionDataImpulse(const ActionModelImpulse& model)
     : ActionDataAbstract(model),
       multibody(model.robot(), 0),
-      costs(model.costs().createData(&multibody)) {
+      // The sums are formed in this data's Lx … Lxu directly (nu = 0: Lu, Luu, Lxu are empty).
+      costs(
+          model.costs().createData(&multibody, CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {
   multibody.contacts = &model.impulses();
+}
+
+void ActionModelImpulse::reserveScratch(Scratch& scratch) const {
+  reserveMultibodyWorkspace(scratch, *model_);
+}
+
+dynamics::Data& ActionModelImpulse::workspace(ActionDataImpulse& d) const {
+  dynamics::Data& pin = multibodyWorkspace(*d.scratch, *model_);
+  d.multibody.pin = &pin;
+  return pin;
 }
 
 ActionModelImpulse::ActionModelImpulse(std::shared_ptr<const StateMultibody> state,
@@ -40,8 +52,9 @@ ActionModelImpulse::ActionModelImpulse(std::shared_ptr<const StateMultibody> sta
 void ActionModelImpulse::calc(ActionDataAbstract& data, ConstVectorRef x, ConstVectorRef u) const {
   auto& d = static_cast<ActionDataImpulse&>(data);
   const int nq = state().nq(), nv = state().nv();
-  const auto& vplus =
-      dynamics::impulseDynamics(*model_, d.multibody.pin, x.head(nq), x.tail(nv), impulses_);
+  auto& pin = workspace(d);
+  const auto& vplus = dynamics::impulseDynamics(*model_, pin, x.head(nq), x.tail(nv), impulses_);
+  d.multibody.lambda = pin.lambda;
   d.xnext.head(nq) = x.head(nq);
   d.xnext.tail(nv) = vplus;
   costs_->calc(*d.costs, x, u);
@@ -52,19 +65,19 @@ void ActionModelImpulse::calcDiff(ActionDataAbstract& data, ConstVectorRef x,
                                   ConstVectorRef u) const {
   auto& d = static_cast<ActionDataImpulse&>(data);
   const int nq = state().nq(), nv = state().nv();
-  auto& pin = d.multibody.pin;
+  auto& pin = workspace(d);
   const auto q = x.head(nq);
   // v⁺, Λ and [∂v⁺/∂q | ∂v⁺/∂v] in pin.ddq_dx, [∂Λ/∂q | ∂Λ/∂v] in pin.dlambda_dx.
   dynamics::computeImpulseDynamicsDerivatives(*model_, pin, q, x.tail(nv), impulses_);
+  d.multibody.lambda = pin.lambda;
   d.xnext.head(nq) = q;
   d.xnext.tail(nv) = pin.ddq;
   d.Fx.setZero();
   d.Fx.topLeftCorner(nv, nv).setIdentity();
   d.Fx.bottomRows(nv) = pin.ddq_dx;
 
-  costs_->calcDiff(*d.costs, x, u);
-  d.Lx = d.costs->Lx;
-  d.Lxx = d.costs->Lxx;
+  costs_->calcDiff(*d.costs, x, u);  // into d.Lx, d.Lxx (the cost data's targets)
+  d.cost_support = d.costs->written;
 }
 
 std::shared_ptr<ActionDataAbstract> ActionModelImpulse::createData() const {

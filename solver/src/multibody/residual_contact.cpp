@@ -33,7 +33,7 @@ void ResidualContactForce::calc(ResidualData& data, ConstVectorRef, ConstVectorR
     data.r.setZero();
     return;
   }
-  data.r = shared.pin.lambda.segment<3>(3 * c) - reference_;
+  data.r = shared.pin->lambda.segment<3>(3 * c) - reference_;
 }
 
 void ResidualContactForce::calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const {
@@ -46,8 +46,8 @@ void ResidualContactForce::calcDiff(ResidualData& data, ConstVectorRef x, ConstV
     return;
   }
   const int nv = robot().nv;
-  data.Rx = shared.pin.dlambda_dx.middleRows(3 * c, 3);
-  data.Ru = shared.pin.dlambda_dtau.block(3 * c, nv - shared.nu, 3, shared.nu);
+  data.Rx = shared.pin->dlambda_dx.middleRows(3 * c, 3);
+  data.Ru = shared.pin->dlambda_dtau.block(3 * c, nv - shared.nu, 3, shared.nu);
 }
 
 ResidualContactFrictionCone::ResidualContactFrictionCone(
@@ -88,7 +88,7 @@ void ResidualContactFrictionCone::calc(ResidualData& data, ConstVectorRef, Const
     data.r.setZero();
     return;
   }
-  data.r.noalias() = A_ * shared.pin.lambda.segment<3>(3 * c);
+  data.r.noalias() = A_ * shared.pin->lambda.segment<3>(3 * c);
 }
 
 void ResidualContactFrictionCone::calcDiff(ResidualData& data, ConstVectorRef x,
@@ -102,8 +102,8 @@ void ResidualContactFrictionCone::calcDiff(ResidualData& data, ConstVectorRef x,
     return;
   }
   const int nv = robot().nv;
-  data.Rx.noalias() = A_ * shared.pin.dlambda_dx.middleRows(3 * c, 3);
-  data.Ru.noalias() = A_ * shared.pin.dlambda_dtau.block(3 * c, nv - shared.nu, 3, shared.nu);
+  data.Rx.noalias() = A_ * shared.pin->dlambda_dx.middleRows(3 * c, 3);
+  data.Ru.noalias() = A_ * shared.pin->dlambda_dtau.block(3 * c, nv - shared.nu, 3, shared.nu);
 }
 
 }  // namespace quadmpc::solver

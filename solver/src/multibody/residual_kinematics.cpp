@@ -27,6 +27,11 @@ MultibodySharedData& sharedOf(ResidualData& data) {
   return static_cast<MultibodySharedData&>(*data.shared);
 }
 
+// The workspace the knot's dynamics filled in this call.
+dynamics::Data& workspaceOf(ResidualData& data) {
+  return *sharedOf(data).pin;
+}
+
 // Motion cross product [v; ω] × [v2; ω2] = [ω × v2 + v × ω2; ω × ω2].
 Motion cross(const Motion& a, const Motion& b) {
   Motion out;
@@ -77,7 +82,7 @@ ResidualFrameTranslation::ResidualFrameTranslation(std::shared_ptr<const StateMu
 }
 
 void ResidualFrameTranslation::calc(ResidualData& data, ConstVectorRef, ConstVectorRef) const {
-  auto& pin = sharedOf(data).pin;
+  auto& pin = workspaceOf(data);
   data.r = dynamics::updateFramePlacement(robot(), pin, frame_).p - reference_;
 }
 
@@ -85,7 +90,7 @@ void ResidualFrameTranslation::calcDiff(ResidualData& data, ConstVectorRef x,
                                         ConstVectorRef u) const {
   calc(data, x, u);
   const auto& model = robot();
-  const auto& pin = sharedOf(data).pin;
+  const auto& pin = workspaceOf(data);
   const Vector3& p = pin.oMf[frame_].p;
   // Only the dofs on the frame's path to the root move it; the rest stay zero.
   data.Rx.setZero();
@@ -102,7 +107,7 @@ ResidualFrameVelocity::ResidualFrameVelocity(std::shared_ptr<const StateMultibod
 }
 
 void ResidualFrameVelocity::calc(ResidualData& data, ConstVectorRef, ConstVectorRef) const {
-  auto& pin = sharedOf(data).pin;
+  auto& pin = workspaceOf(data);
   const Vector3& p = dynamics::updateFramePlacement(robot(), pin, frame_).p;
   const Motion& ov = pin.ov[robot().frames[frame_].body];
   data.r.head<3>() = ov.head<3>() + ov.tail<3>().cross(p) - reference_.head<3>();
@@ -116,7 +121,7 @@ void ResidualFrameVelocity::calc(ResidualData& data, ConstVectorRef, ConstVector
 void ResidualFrameVelocity::calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const {
   calc(data, x, u);
   const auto& model = robot();
-  const auto& pin = sharedOf(data).pin;
+  const auto& pin = workspaceOf(data);
   const int nv = model.nv;
   const int body = model.frames[frame_].body;
   const Vector3& p = pin.oMf[frame_].p;
@@ -141,13 +146,13 @@ ResidualCoMPosition::ResidualCoMPosition(std::shared_ptr<const StateMultibody> s
     : ResidualModelMultibody(state, 3, nu), reference_(reference) {}
 
 void ResidualCoMPosition::calc(ResidualData& data, ConstVectorRef, ConstVectorRef) const {
-  auto& pin = sharedOf(data).pin;
+  auto& pin = workspaceOf(data);
   centerOfMassFromKinematics(robot(), pin, false);
   data.r = pin.com - reference_;
 }
 
 void ResidualCoMPosition::calcDiff(ResidualData& data, ConstVectorRef, ConstVectorRef) const {
-  auto& pin = sharedOf(data).pin;
+  auto& pin = workspaceOf(data);
   centerOfMassFromKinematics(robot(), pin, true);
   data.r = pin.com - reference_;
   data.Rx.leftCols(robot().nv) = pin.Jcom;
@@ -163,10 +168,15 @@ void ResidualBaseVelocity::calc(ResidualData& data, ConstVectorRef x, ConstVecto
   data.r = x.segment<6>(state().nq()) - reference_;
 }
 
+std::unique_ptr<ResidualData> ResidualBaseVelocity::createData(
+    DataCollectorAbstract* shared) const {
+  auto data = ResidualModelMultibody::createData(shared);
+  data->Rx.block<6, 6>(0, state().nv()).setIdentity();  // constant: calcDiff leaves it
+  return data;
+}
+
 void ResidualBaseVelocity::calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const {
   calc(data, x, u);
-  data.Rx.setZero();
-  data.Rx.block<6, 6>(0, state().nv()).setIdentity();
 }
 
 ResidualJointPosition::ResidualJointPosition(std::shared_ptr<const StateMultibody> state, int nu)
@@ -176,10 +186,16 @@ void ResidualJointPosition::calc(ResidualData& data, ConstVectorRef x, ConstVect
   data.r = x.segment(robot().jointConfigurationOffset(), nr());
 }
 
+std::unique_ptr<ResidualData> ResidualJointPosition::createData(
+    DataCollectorAbstract* shared) const {
+  auto data = ResidualModelMultibody::createData(shared);
+  // Constant: calcDiff leaves it.
+  data->Rx.block(0, robot().jointVelocityOffset(), nr(), nr()).setIdentity();
+  return data;
+}
+
 void ResidualJointPosition::calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const {
   calc(data, x, u);
-  data.Rx.setZero();
-  data.Rx.block(0, robot().jointVelocityOffset(), nr(), nr()).setIdentity();
 }
 
 void centerOfMassFromKinematics(const dynamics::Model& model, dynamics::Data& pin, bool jacobian) {

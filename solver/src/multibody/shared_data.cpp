@@ -6,7 +6,15 @@
 namespace quadmpc::solver {
 
 MultibodySharedData::MultibodySharedData(const dynamics::Model& m, int nu_)
-    : model(&m), pin(m), nu(nu_) {}
+    : model(&m), lambda(dynamics::ContactVector::Zero(0)), nu(nu_) {}
+
+void reserveMultibodyWorkspace(Scratch& scratch, const dynamics::Model& model) {
+  scratch.reserve<dynamics::Data>(&model, [&] { return std::make_shared<dynamics::Data>(model); });
+}
+
+dynamics::Data& multibodyWorkspace(const Scratch& scratch, const dynamics::Model& model) {
+  return scratch.get<dynamics::Data>(&model);
+}
 
 MultibodySharedData& multibodyShared(DataCollectorAbstract* shared, const char* who) {
   auto* mb = dynamic_cast<MultibodySharedData*>(shared);

@@ -19,8 +19,9 @@
 
 namespace quadmpc::daemon {
 
-// The solver thread's output: the policy handoff (solver → control) and a failure flag the
-// safety machine turns into DAMPING (a NaN or an unbuildable problem).
+// The solver thread's output: the policy handoff (solver → control) and whether its latest
+// solve failed (a NaN, or a problem it could not build): DAMPING while the MPC drives, no
+// handover during the stand-up.
 struct PolicySource {
   PolicyHandoff handoff;
   std::atomic<bool> solver_failure{false};

@@ -4,6 +4,8 @@
 // preallocated, so calc/calcDiff never allocate.
 #include <memory>
 
+#include "quadmpc/solver/derivative_support.hpp"
+#include "quadmpc/solver/scratch.hpp"
 #include "quadmpc/solver/state.hpp"
 
 namespace quadmpc::solver {
@@ -29,7 +31,8 @@ struct TransitionFactors {
   const Eigen::MatrixXd* Au = nullptr;   // nv × nu
 };
 
-struct ActionDataAbstract {
+// The work space of the model's calls is the ScratchBinding's (scratch.hpp).
+struct ActionDataAbstract : ScratchBinding {
   explicit ActionDataAbstract(const ActionModelAbstract& model);
   virtual ~ActionDataAbstract() = default;
 
@@ -44,6 +47,9 @@ struct ActionDataAbstract {
   Eigen::MatrixXd Lxu;        // ndx × nu
   Eigen::VectorXd r;          // nr: stacked residual, when the model exposes one
   TransitionFactors factors;  // optional factored Fx, Fu (see above)
+  // Where Lx … Lxu may be nonzero after calcDiff (zero elsewhere): everywhere unless the model
+  // knows better (the Euler step of a cost sum), so that readers can skip the rest.
+  DerivativeSupport cost_support;
 };
 
 class ActionModelAbstract {
@@ -63,6 +69,9 @@ class ActionModelAbstract {
   virtual void calcAndDiff(ActionDataAbstract& data, ConstVectorRef x) const;
 
   virtual std::shared_ptr<ActionDataAbstract> createData() const;
+  // Adds the entries the model's calls get() from their data's scratch (set-up, allocates).
+  // Models without work space shared between knots do nothing.
+  virtual void reserveScratch(Scratch& scratch) const;
 
   const StateAbstract& state() const { return *state_; }
   const std::shared_ptr<const StateAbstract>& statePtr() const { return state_; }

@@ -14,11 +14,40 @@ namespace quadmpc::solver {
 
 class CostSum;
 
+// Storage for a cost sum's derivatives that belongs to someone else: a knot's own Lx … Lxu, so
+// the sums are formed where the knot keeps them instead of being copied there after every
+// calcDiff (a 36 × 36 copy a knot, from memory, with a hundred knots).
+struct CostDerivativeTargets {
+  Eigen::VectorXd* Lx;
+  Eigen::VectorXd* Lu;
+  Eigen::MatrixXd* Lxx;
+  Eigen::MatrixXd* Luu;
+  Eigen::MatrixXd* Lxu;
+};
+
 struct CostSumData {
+ private:
+  struct Storage {
+    Eigen::VectorXd Lx, Lu;
+    Eigen::MatrixXd Lxx, Luu, Lxu;
+  };
+  Storage own_;  // used when no targets are given (declared first: the references below bind it)
+
+ public:
   CostSumData(const CostSum& model, DataCollectorAbstract* shared);
+  // The sums live in targets (resized and zeroed here; nobody else may write them afterwards:
+  // calcDiff only clears what it wrote before).
+  CostSumData(const CostSum& model, DataCollectorAbstract* shared,
+              const CostDerivativeTargets& targets);
+  CostSumData(const CostSumData&) = delete;
+  CostSumData& operator=(const CostSumData&) = delete;
+
   double cost = 0.0;
-  Eigen::VectorXd Lx, Lu;
-  Eigen::MatrixXd Lxx, Luu, Lxu;
+  Eigen::VectorXd& Lx;
+  Eigen::VectorXd& Lu;
+  Eigen::MatrixXd& Lxx;
+  Eigen::MatrixXd& Luu;
+  Eigen::MatrixXd& Lxu;
   std::vector<std::unique_ptr<CostData>> terms;
   // Where the sums may be nonzero: the union of the supports added since they were last zeroed,
   // so the next calcDiff zeroes that and not all of Lxx (nothing before the first calcDiff).
@@ -51,6 +80,8 @@ class CostSum {
   void calc(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const;
   void calcDiff(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const;
   std::unique_ptr<CostSumData> createData(DataCollectorAbstract* shared) const;
+  std::unique_ptr<CostSumData> createData(DataCollectorAbstract* shared,
+                                          const CostDerivativeTargets& targets) const;
 
   const StateAbstract& state() const { return *state_; }
   int nu() const { return nu_; }

@@ -5,13 +5,17 @@
 #include <memory>
 
 #include "quadmpc/solver/data_collector.hpp"
+#include "quadmpc/solver/derivative_support.hpp"
+#include "quadmpc/solver/scratch.hpp"
 #include "quadmpc/solver/state.hpp"
 
 namespace quadmpc::solver {
 
 class DifferentialActionModelAbstract;
 
-struct DifferentialActionDataAbstract : DataCollectorAbstract {
+// Work space as in ActionDataAbstract: owned until an integrator's data lends its own (the
+// integrator sets scratch before every call, since a ShootingProblem may lend it another).
+struct DifferentialActionDataAbstract : DataCollectorAbstract, ScratchBinding {
   explicit DifferentialActionDataAbstract(const DifferentialActionModelAbstract& model);
 
   double cost = 0.0;
@@ -23,6 +27,9 @@ struct DifferentialActionDataAbstract : DataCollectorAbstract {
   Eigen::MatrixXd Lxx;   // ndx × ndx
   Eigen::MatrixXd Luu;   // nu × nu
   Eigen::MatrixXd Lxu;   // ndx × nu
+  // Where Lx … Lxu may be nonzero after calcDiff (zero elsewhere): everywhere unless the model
+  // knows better (a cost sum's union of term supports).
+  DerivativeSupport cost_support;
 };
 
 class DifferentialActionModelAbstract {
@@ -41,6 +48,8 @@ class DifferentialActionModelAbstract {
                            ConstVectorRef u) const;
 
   virtual std::shared_ptr<DifferentialActionDataAbstract> createData() const;
+  // As ActionModelAbstract::reserveScratch.
+  virtual void reserveScratch(Scratch& scratch) const;
 
   const StateAbstract& state() const { return *state_; }
   const std::shared_ptr<const StateAbstract>& statePtr() const { return state_; }

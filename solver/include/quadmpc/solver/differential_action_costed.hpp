@@ -35,7 +35,6 @@ class DifferentialActionModelCosted final : public DifferentialActionModelAbstra
   CostSum& costs() const { return *costs_; }
 
  private:
-  void copyCostDerivatives(DifferentialActionDataCosted& d) const;
   std::shared_ptr<const DifferentialDynamicsAbstract> dynamics_;
   std::shared_ptr<CostSum> costs_;
 };

@@ -16,11 +16,12 @@ struct IntegratedActionDataEuler : ActionDataAbstract {
   explicit IntegratedActionDataEuler(const IntegratedActionModelEuler& model);
 
   std::shared_ptr<DifferentialActionDataAbstract> differential;
-  Eigen::VectorXd dx;      // ndx: the step δ
-  Eigen::MatrixXd Jx;      // ndx × ndx
-  Eigen::MatrixXd Jdx;     // ndx × ndx (scratch of multiplyJintegrateDx on the dense path)
-  Eigen::MatrixXd ddx_dx;  // ndx × ndx
-  Eigen::MatrixXd ddx_du;  // ndx × nu
+  Eigen::VectorXd dx;  // ndx: the step δ
+  // The leading nb × nb blocks of the integrate Jacobians Jx, Jδ (nb = the state's
+  // jacobianDenseBlock, when nb ≤ nv), which the factors point to; empty for other states. The
+  // full ndx × ndx Jacobians and the products' temporaries are per-thread work space (Scratch).
+  Eigen::MatrixXd Jx;
+  Eigen::MatrixXd Jdx;
 };
 
 class IntegratedActionModelEuler final : public ActionModelAbstract {
@@ -36,6 +37,7 @@ class IntegratedActionModelEuler final : public ActionModelAbstract {
   using ActionModelAbstract::calcAndDiff;
   void calcAndDiff(ActionDataAbstract& data, ConstVectorRef x, ConstVectorRef u) const override;
   std::shared_ptr<ActionDataAbstract> createData() const override;
+  void reserveScratch(Scratch& scratch) const override;
 
   double dt() const { return dt_; }
   void setDt(double dt);
@@ -44,6 +46,9 @@ class IntegratedActionModelEuler final : public ActionModelAbstract {
  private:
   // Next state and cost from the differential data; then Fx, Fu, L* (needs step first).
   void step(IntegratedActionDataEuler& d, ConstVectorRef x) const;
+  // Hands the knot's scratch to the differential data (a problem may lend a different one on
+  // every call).
+  static void lendToDifferential(IntegratedActionDataEuler& d);
   void stepDerivatives(IntegratedActionDataEuler& d, ConstVectorRef x) const;
   // For states whose integrate Jacobians are identity outside an nb × nb block (nb ≤ nv): Fx, Fu
   // with block products only, and the factors the backward pass exploits.

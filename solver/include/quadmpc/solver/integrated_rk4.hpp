@@ -38,11 +38,15 @@ class IntegratedActionModelRK4 final : public ActionModelAbstract {
   void calcDiff(ActionDataAbstract& data, ConstVectorRef x, ConstVectorRef u) const override;
   void calcDiff(ActionDataAbstract& data, ConstVectorRef x) const override;
   std::shared_ptr<ActionDataAbstract> createData() const override;
+  void reserveScratch(Scratch& scratch) const override;
 
   double dt() const { return dt_; }
   const DifferentialActionModelAbstract& differential() const { return *differential_; }
 
  private:
+  // Hands the knot's scratch to the stages' data (a problem may lend another on every call).
+  static void lendToStages(IntegratedActionDataRK4& d);
+
   std::shared_ptr<const DifferentialActionModelAbstract> differential_;
   double dt_;
 };

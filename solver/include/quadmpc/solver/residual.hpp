@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "quadmpc/solver/data_collector.hpp"
+#include "quadmpc/solver/derivative_support.hpp"
 #include "quadmpc/solver/state.hpp"
 
 namespace quadmpc::solver {
@@ -12,17 +13,6 @@ namespace quadmpc::solver {
 class ResidualModelAbstract;
 struct CostData;
 struct ActivationData;
-
-// Where a residual's Gauss-Newton cost derivatives can be nonzero, so that CostSum adds only
-// those parts. gaussNewton writes inside the support only: the rest of the term's CostData stays
-// zero from its construction. The default is "anywhere".
-struct DerivativeSupport {
-  int x_block = 0;          // Lx, Lxx: their leading x_block entries / x_block × x_block block
-  bool x_diagonal = false;  // and Lx, Lxx's diagonal beyond x_block
-  bool u = false;           // Lu, Luu
-  bool u_diagonal = false;  // Luu is diagonal (with u)
-  bool xu = false;          // Lxu
-};
 
 struct ResidualData {
   ResidualData(const ResidualModelAbstract& model, DataCollectorAbstract* shared);
@@ -62,6 +52,8 @@ class ResidualModelAbstract {
 class ResidualState final : public ResidualModelAbstract {
  public:
   ResidualState(std::shared_ptr<const StateAbstract> state, const Eigen::VectorXd& xref, int nu);
+  // Rx's constant part (outside the state's dense block) is set here, once.
+  std::unique_ptr<ResidualData> createData(DataCollectorAbstract* shared) const override;
   void calc(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   // Rx is [dense nb × nb, I] for states that say so (jacobianDenseBlock), Ru = 0.
@@ -80,6 +72,8 @@ class ResidualState final : public ResidualModelAbstract {
 class ResidualControl final : public ResidualModelAbstract {
  public:
   ResidualControl(std::shared_ptr<const StateAbstract> state, const Eigen::VectorXd& uref);
+  // Ru = I is set here, once.
+  std::unique_ptr<ResidualData> createData(DataCollectorAbstract* shared) const override;
   void calc(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   // Rx = 0, Ru = I.

@@ -4,6 +4,11 @@
 // the knots in parallel with OpenMP (static schedule); each knot writes only its own data and the
 // total cost is summed afterwards in knot order, so the result does not depend on the thread
 // count.
+//
+// The knots' work space (Scratch: e.g. the rigid-body algorithms' intermediate quantities) is
+// not kept per knot but once per thread: the problem lends each knot the scratch of the thread
+// that evaluates it, so the per-knot data hold only what later passes read and a thread works on
+// one cache-resident copy of the rest.
 #include <memory>
 #include <vector>
 
@@ -47,7 +52,8 @@ class ShootingProblem {
   int ndx() const { return state().ndx(); }
   int nuMax() const;
 
-  // Threads used by calc/calcDiff (≥ 1). 1 runs without an OpenMP region at all.
+  // Threads used by calc/calcDiff (≥ 1). 1 runs without an OpenMP region at all. Allocates the
+  // threads' scratch the first time a count is used.
   void setThreads(int threads);
   int threads() const { return threads_; }
 
@@ -59,6 +65,8 @@ class ShootingProblem {
   void checkTrajectory(const std::vector<Eigen::VectorXd>& xs,
                        const std::vector<Eigen::VectorXd>& us) const;
   void checkModel(const ModelPtr& model) const;
+  // Reserves model's entries in every thread's scratch and lends data the first one.
+  void adopt(const ActionModelAbstract& model, ActionDataAbstract& data);
 
   Eigen::VectorXd x0_;
   std::vector<ModelPtr> running_;
@@ -66,6 +74,7 @@ class ShootingProblem {
   ModelPtr terminal_;
   DataPtr terminal_data_;
   int threads_ = 1;
+  std::vector<std::unique_ptr<Scratch>> scratch_;  // one per thread (at least threads_)
 };
 
 }  // namespace quadmpc::solver

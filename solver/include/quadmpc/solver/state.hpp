@@ -38,6 +38,15 @@ class StateAbstract {
   // (block diagonal [dense nb × nb, ±I]); ndx when nothing is known. Lets residuals and
   // integrators skip products with identity blocks.
   virtual int jacobianDenseBlock() const { return ndx_; }
+  // Only the leading nb × nb blocks (nb = jacobianDenseBlock()), the parts that depend on the
+  // point, for callers that keep the constant rest (set once, e.g. by a Jdiff at another point)
+  // or never read it. Jdiff's Jacobian which (kFirst or kSecond) into block; Jintegrate's Jx and
+  // Jdx into Bx, Bdx. The defaults handle nb = 0 and nb = ndx; states with 0 < nb < ndx override
+  // them (the defaults then form the whole Jacobians in temporaries, which allocates).
+  virtual void JdiffDenseBlock(ConstVectorRef x0, ConstVectorRef x1, MatrixRef block,
+                               Jacobian which) const;
+  virtual void JintegrateDenseBlocks(ConstVectorRef x, ConstVectorRef dx, MatrixRef Bx,
+                                     MatrixRef Bdx) const;
   virtual void multiplyJintegrateDx(ConstVectorRef x, ConstVectorRef dx, ConstMatrixRef A,
                                     MatrixRef out, MatrixRef scratch) const;
 

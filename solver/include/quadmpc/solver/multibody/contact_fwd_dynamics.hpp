@@ -41,6 +41,8 @@ class DifferentialActionModelContactFwdDynamics final : public DifferentialActio
   void calcAndDiff(DifferentialActionDataAbstract& data, ConstVectorRef x,
                    ConstVectorRef u) const override;
   std::shared_ptr<DifferentialActionDataAbstract> createData() const override;
+  // The robot's dynamics::Data (MultibodySharedData::pin) is per-thread work space.
+  void reserveScratch(Scratch& scratch) const override;
 
   // The contact set and the costs are knot parameters: change them in place between solves
   // (no allocation). Not while a solve is running.
@@ -58,6 +60,8 @@ class DifferentialActionModelContactFwdDynamics final : public DifferentialActio
                                   ConstVectorRef u, bool with_cost_values) const;
   void costDerivatives(DifferentialActionDataContactFwdDynamics& d, ConstVectorRef x,
                        ConstVectorRef u, bool with_values) const;
+  // Points the shared data at the workspace of the data's current scratch.
+  dynamics::Data& workspace(DifferentialActionDataContactFwdDynamics& d) const;
 
   std::shared_ptr<const dynamics::Model> model_;
   std::shared_ptr<CostSum> costs_;

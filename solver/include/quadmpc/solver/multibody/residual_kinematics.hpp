@@ -92,6 +92,8 @@ class ResidualBaseVelocity final : public ResidualModelMultibody {
  public:
   ResidualBaseVelocity(std::shared_ptr<const StateMultibody> state,
                        const Eigen::Matrix<double, 6, 1>& reference, int nu);
+  // The Jacobian is constant: set here, once.
+  std::unique_ptr<ResidualData> createData(DataCollectorAbstract* shared) const override;
   void calc(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void setReference(const Eigen::Matrix<double, 6, 1>& reference) { reference_ = reference; }
@@ -105,6 +107,8 @@ class ResidualBaseVelocity final : public ResidualModelMultibody {
 class ResidualJointPosition final : public ResidualModelMultibody {
  public:
   ResidualJointPosition(std::shared_ptr<const StateMultibody> state, int nu);
+  // The Jacobian is constant: set here, once.
+  std::unique_ptr<ResidualData> createData(DataCollectorAbstract* shared) const override;
   void calc(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
 };

@@ -29,6 +29,11 @@ class StateMultibody final : public StateAbstract {
   int jacobianDenseBlock() const override { return model_->floating() ? 6 : 0; }
   void multiplyJintegrateDx(ConstVectorRef x, ConstVectorRef dx, ConstMatrixRef A, MatrixRef out,
                             MatrixRef scratch) const override;
+  // The base blocks only, from the configuration Jacobians formed on the stack.
+  void JdiffDenseBlock(ConstVectorRef x0, ConstVectorRef x1, MatrixRef block,
+                       Jacobian which) const override;
+  void JintegrateDenseBlocks(ConstVectorRef x, ConstVectorRef dx, MatrixRef Bx,
+                             MatrixRef Bdx) const override;
 
   const dynamics::Model& model() const { return *model_; }
   const std::shared_ptr<const dynamics::Model>& modelPtr() const { return model_; }
