@@ -4,6 +4,7 @@ quadmpc_add_library(dynamics
   SOURCES
     src/aba.cpp
     src/aba_derivatives.cpp
+    src/aligned_rows.cpp
     src/rnea_derivatives.cpp
     src/center_of_mass.cpp
     src/configuration.cpp

@@ -129,7 +129,8 @@ void contactRowDerivatives(const Model& model, Data& data, const ContactSet& con
 // applies the sign.
 QUADMPC_SIMD_CLONES
 void negatedConstraintRows(const Model& model, const Data& data, const ContactSet& contacts,
-                           const RowMatrixX& G, const RowMatrixX& Z, Eigen::Ref<RowMatrixX> L) {
+                           const AlignedRowMatrix& G, const AlignedRowMatrix& Z,
+                           Eigen::Ref<RowMatrixX> L) {
   const Eigen::Index jld = data.Jc.outerStride(), zld = Z.outerStride(), n = L.cols();
   const int* parent = model.dof_parent.data();
   const int* run_start = data.dof_run_start.data();
@@ -210,7 +211,7 @@ void solveContactDerivative(const Model& model, Data& data, const ContactSet& co
   // leg). The signs ride on the sweeps: ∂λ = (J·M⁻¹·Jᵀ)⁻¹·(-(∂α + J·Z)), ∂a = Z + M⁻¹·Jᵀ·∂λ, and
   // the right-hand sides are read in place (data.dtau_dx and data.dgamma_dx are kept).
   const int nr = contacts.rows();
-  RowMatrixX& Z = data.ddq_dx;
+  AlignedRowMatrix& Z = data.ddq_dx;
   solveMassMatrixRowsNegated(model, data, data.dtau_dx, Z);
   if (nr == 0) return;
   auto dlambda = data.dlambda_dx.topRows(nr);

@@ -52,20 +52,20 @@ Data::Data(const Model& model) {
   dW = Matrix6X::Zero(6, nv);
   dU = Matrix6X::Zero(6, nv);
   dC = Matrix6X::Zero(6, nv);
-  dtau_dx = RowMatrixX::Zero(nv, 2 * nv);
-  ddq_dx = RowMatrixX::Zero(nv, 2 * nv);
-  ddq_dtau = RowMatrixX::Zero(nv, nv);
-  dlambda_dx = RowMatrixX::Zero(nc, 2 * nv);
-  dlambda_dtau = RowMatrixX::Zero(nc, nv);
-  dgamma_dx = RowMatrixX::Zero(nc, 2 * nv);
-  dpoint = RowMatrixX::Zero(3, 2 * nv);
-  force_turn = RowMatrixX::Zero(nc, (nv + 3) / 4 * 4);  // zero padding to whole packs
+  dtau_dx = AlignedRowMatrix(nv, 2 * nv);
+  ddq_dx = AlignedRowMatrix(nv, 2 * nv);
+  ddq_dtau = AlignedRowMatrix(nv, nv);
+  dlambda_dx = AlignedRowMatrix(nc, 2 * nv);
+  dlambda_dtau = AlignedRowMatrix(nc, nv);
+  dgamma_dx = AlignedRowMatrix(nc, 2 * nv);
+  dpoint = AlignedRowMatrix(3, 2 * nv);
+  force_turn = AlignedRowMatrix(nc, (nv + 3) / 4 * 4);  // zero padding to whole packs
   fext.assign(nb, Force::Zero());
   Jcom = Matrix3X::Zero(3, nv);
   subtree_mass.assign(nb, 0.0);
   subtree_com.assign(nb, Vector3::Zero());
   Jc = MatrixX::Zero(nc, nv);
-  MinvJcT = RowMatrixX::Zero(nv, nc);
+  MinvJcT = AlignedRowMatrix(nv, nc);
   gamma = ContactVector::Zero(0);
   JMinvJt = ContactMatrix::Zero(0, 0);
   JMinvJt_chol = ContactMatrix::Zero(0, 0);

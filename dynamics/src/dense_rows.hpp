@@ -92,15 +92,21 @@ QUADMPC_INLINE void combineBlock(double* y, const double* y0, const RowRun& s, E
 }
 
 // The column blocks rows of n doubles are swept in, body.template operator()<P>(j) for each:
-// twenty-four columns (P = 6) while they last, one block of four to twenty, then single
-// columns (P = 0). Six accumulators are twelve of the baseline build's sixteen SSE2 registers
-// (three of AVX's sixteen in the x86-64-v3 clones), so nothing spills in either; a row of
-// 2·nv = 36 takes two blocks. Algorithms that sweep many rows of the same width put this loop
-// outside theirs, so that their sweeps see a block width known at compile time: the per-sweep
-// bookkeeping is then a few instructions, not a dispatch over widths.
+// thirty-six columns (P = 9) while they last where nine packs fit in registers
+// (nineAccumulatorPacksFit: the AVX2 clones), then twenty-four (P = 6), one block of four to
+// twenty, then single columns (P = 0). Six packs are twelve of the baseline build's sixteen
+// SSE2 registers. With AVX2 a row of 2·nv = 36 is one block: one pass over the rows, and per
+// source one broadcast and one loop step instead of two, which took 13 % off the derivative
+// solve (measured; splitting the sums of narrow blocks in two, against FMA latency, did not
+// help). Algorithms that sweep many rows of the same width put this loop outside theirs, so
+// that their sweeps see a block width known at compile time: the per-sweep bookkeeping is
+// then a few instructions, not a dispatch over widths.
 template <class Body>
 QUADMPC_INLINE void forEachColumnBlock(Eigen::Index n, Body&& body) {
   Eigen::Index j = 0;
+  if (nineAccumulatorPacksFit()) {
+    for (; j + 36 <= n; j += 36) body.template operator()<9>(j);
+  }
   for (; j + 24 <= n; j += 24) body.template operator()<6>(j);
   switch ((n - j) / 4) {
     case 5:

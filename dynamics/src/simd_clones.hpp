@@ -24,3 +24,16 @@
 #define QUADMPC_INLINE inline
 #define QUADMPC_INLINE_LAMBDA
 #endif
+
+// Whether nine Packs (dense_rows.hpp) of accumulators fit in the vector registers with room to
+// spare: AVX2's sixteen 256-bit registers hold them, SSE2's sixteen 128-bit ones only eight
+// (the baseline x86-64 clone, run on CPUs without AVX2, would spill); AArch64 has thirty-two
+// 128-bit registers. A run-time test, since a clone's target is not visible to the
+// preprocessor; it reads one word that the clones' dispatch has already set.
+QUADMPC_INLINE bool nineAccumulatorPacksFit() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  return __builtin_cpu_supports("avx2");
+#else
+  return true;
+#endif
+}

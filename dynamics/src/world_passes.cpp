@@ -46,7 +46,8 @@ QUADMPC_INLINE void worldInertiaTerms(const Inertia& inertia, const SE3& oMi, co
   Iw.col(0) = I_origin.col(1) * omega.z() - I_origin.col(2) * omega.y();
   Iw.col(1) = I_origin.col(2) * omega.x() - I_origin.col(0) * omega.z();
   Iw.col(2) = I_origin.col(0) * omega.y() - I_origin.col(1) * omega.x();
-  B.leftCols<3>().setZero();
+  // B's left columns are zero: Data builds them so and nothing writes them, so only the right
+  // ones are written (and summed over subtrees in compositePass).
   B.topRightCorner<3, 3>() = 2.0 * skew(h.head<3>());
   Matrix3 br = m * symmetricSkewProduct(c, v_lin) + skew(h.tail<3>());
   br += Iw;
@@ -154,7 +155,9 @@ void compositePass(const Model& model, Data& data, bool with_derivative_terms,
     }
     if (b.parent >= 0) {
       data.Ycrb[b.parent] += data.Ycrb[i];
-      if (with_derivative_terms) data.oBcrb[b.parent] += data.oBcrb[i];
+      if (with_derivative_terms) {
+        data.oBcrb[b.parent].rightCols<3>() += data.oBcrb[i].rightCols<3>();
+      }
       if (accumulate_forces) data.of[b.parent] += data.of[i];
     }
   }
@@ -166,7 +169,7 @@ void compositePass(const Model& model, Data& data, bool with_derivative_terms,
 QUADMPC_SIMD_CLONES
 void derivativePass(const Model& model, Data& data, const Eigen::Ref<const VectorX>& a) {
   const int nv = model.nv;
-  RowMatrixX& D = data.dtau_dx;  // [∂τ/∂q | ∂τ/∂v]
+  AlignedRowMatrix& D = data.dtau_dx;  // [∂τ/∂q | ∂τ/∂v]
   for (int i = model.nbodies() - 1; i >= 0; --i) {
     const Body& b = model.bodies[i];
     const Matrix6& Ycrb = data.Ycrb[i];

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "quadmpc/dynamics/aligned_rows.hpp"
 #include "quadmpc/dynamics/model.hpp"
 
 namespace quadmpc::dynamics {
@@ -16,7 +17,6 @@ inline constexpr int kMaxContactRows = 3 * kMaxContacts;
 
 // Contact-sized vectors and matrices with their storage inline: resizing them up to
 // kMaxContactRows never allocates.
-using RowMatrixX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using ContactVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1>;
 using ContactMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxContactRows>;
@@ -72,25 +72,27 @@ struct Data {
   std::vector<Motion> oa_gf;   // spatial acceleration minus gravity
   std::vector<Force> of;       // subtree sums of the body wrenches (minus external forces)
   std::vector<Matrix6> oBcrb;  // subtree sums of the bodies' Coriolis operators B(Y, v), whose
-                               // left three columns are zero
+                               // left three columns are zero (as built; never written)
   Matrix6X dJ;                 // time derivative of J
   Matrix6X P;                  // per dof k: Ycrb·J_k (the composite momentum of its subtree)
   Matrix6X Q;                  // per dof k: Bcrbᵀ·J_k (zero linear part)
   Matrix6X dW, dU, dC;  // per dof m: J_m × v_p, J_m × a_p - (J_m × v_p) × v_p, J̇_m - J_m × v_p
   // Derivatives, row-major so that the branch-sparse solves update contiguous rows, with the
-  // q and v parts side by side ([∂/∂q | ∂/∂v], nv + nv columns) so one solve serves both.
-  RowMatrixX dtau_dx;       // ∂RNEA/∂(q, v), nv x 2nv (∂q in the tangent space)
-  RowMatrixX ddq_dx;        // ∂ddq/∂(q, v), nv x 2nv
-  RowMatrixX ddq_dtau;      // ∂ddq/∂τ, nv x nv
-  RowMatrixX dlambda_dx;    // ∂λ/∂(q, v), kMaxContactRows x 2nv (top 3·nc rows used)
-  RowMatrixX dlambda_dtau;  // ∂λ/∂τ, kMaxContactRows x nv
-  RowMatrixX dgamma_dx;     // ∂(J·a + γ)/∂(q, v) at fixed a, kMaxContactRows x 2nv
+  // q and v parts side by side ([∂/∂q | ∂/∂v], nv + nv columns) so one solve serves both; on
+  // cache lines (aligned_rows.hpp), as the solves' vector accesses want.
+  AlignedRowMatrix dtau_dx;       // ∂RNEA/∂(q, v), nv x 2nv (∂q in the tangent space)
+  AlignedRowMatrix ddq_dx;        // ∂ddq/∂(q, v), nv x 2nv
+  AlignedRowMatrix ddq_dtau;      // ∂ddq/∂τ, nv x nv
+  AlignedRowMatrix dlambda_dx;    // ∂λ/∂(q, v), kMaxContactRows x 2nv (top 3·nc rows used)
+  AlignedRowMatrix dlambda_dtau;  // ∂λ/∂τ, kMaxContactRows x nv
+  AlignedRowMatrix dgamma_dx;     // ∂(J·a + γ)/∂(q, v) at fixed a, kMaxContactRows x 2nv
   auto dtau_dq() { return dtau_dx.leftCols(tau.size()); }
   auto dtau_dv() { return dtau_dx.rightCols(tau.size()); }
   auto ddq_dq() { return ddq_dx.leftCols(tau.size()); }
   auto ddq_dv() { return ddq_dx.rightCols(tau.size()); }
-  RowMatrixX dpoint;        // scratch 3 x 2nv for point-velocity derivatives
-  RowMatrixX force_turn;    // scratch kMaxContactRows x nv (padded to 4): λ_c × J_m,ang on paths
+  AlignedRowMatrix dpoint;  // scratch 3 x 2nv for point-velocity derivatives
+  // Scratch kMaxContactRows x nv (padded to 4): λ_c × J_m,ang on the feet's paths.
+  AlignedRowMatrix force_turn;
   std::vector<Force> fext;  // per body: the contact forces as body-frame wrenches
 
   // Centre of mass.
@@ -103,7 +105,7 @@ struct Data {
 
   // Contact dynamics, for up to kMaxContacts 3D contacts (nc of them in the last call).
   MatrixX Jc;                  // stacked contact Jacobians (kMaxContactRows x nv, top 3·nc used)
-  RowMatrixX MinvJcT;          // M⁻¹·Jcᵀ (nv x kMaxContactRows, left 3·nc used; the solve
+  AlignedRowMatrix MinvJcT;    // M⁻¹·Jcᵀ (nv x kMaxContactRows, left 3·nc used; the solve
                                // carries M⁻¹·(τ - h) in the next columns)
   ContactVector gamma;         // contact drift J̇·v plus the Baumgarte terms
   ContactMatrix JMinvJt;       // Jc·M⁻¹·Jcᵀ (+ damping)

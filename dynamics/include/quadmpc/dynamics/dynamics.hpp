@@ -1,6 +1,7 @@
 #pragma once
 // Everything in quadmpc::dynamics, for code that does not mind the include cost.
 #include "quadmpc/dynamics/aba.hpp"
+#include "quadmpc/dynamics/aligned_rows.hpp"
 #include "quadmpc/dynamics/center_of_mass.hpp"
 #include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/contact_dynamics.hpp"
