@@ -262,7 +262,13 @@ TEST_P(Replay, DecodesEstimatesAndReactsAsExpected) {
   // The estimator, against the simulator's ground truth.
   {
     const YAML::Node est = expect["estimator"];
-    const double from = est["from_s"].as<double>(), until = est["until_s"].as<double>();
+    // The window is in seconds of log. The VM's canplayer plays the log 5-16 times slower
+    // than it was recorded, so the window is stretched by the pace this playback had (the log's
+    // end on the daemon's clock over its length); unstretched, it would cover only the first
+    // fraction of a second, while the estimator still converges from rest.
+    const double pace = std::max(1.0, log_end / duration);
+    const double from = est["from_s"].as<double>() * pace;
+    const double until = est["until_s"].as<double>() * pace;
     double n = 0, z = 0, vx = 0, vy = 0;
     for (const Row& r : rows) {
       if (r.t - t0 < from || r.t - t0 >= until) continue;
