@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "scale_on_support.hpp"
+
 namespace quadmpc::solver {
 
 CostSumData::CostSumData(const CostSum& model, DataCollectorAbstract* shared)
@@ -73,27 +75,8 @@ void CostSum::calcDiff(CostSumData& data, ConstVectorRef x, ConstVectorRef u) co
 }
 
 void CostSum::clearWritten(CostSumData& data) {
-  DerivativeSupport& s = data.written;
-  const int n = s.x_block;
-  if (n > 0) {
-    data.Lx.head(n).setZero();
-    data.Lxx.topLeftCorner(n, n).setZero();
-  }
-  if (s.x_diagonal) {
-    const int rest = static_cast<int>(data.Lx.size()) - n;
-    data.Lx.tail(rest).setZero();
-    data.Lxx.diagonal().tail(rest).setZero();
-  }
-  if (s.u) {
-    data.Lu.setZero();
-    if (s.u_diagonal) {
-      data.Luu.diagonal().setZero();
-    } else {
-      data.Luu.setZero();
-    }
-  }
-  if (s.xu) data.Lxu.setZero();
-  s = DerivativeSupport{};
+  detail::clearOnSupport(data.written, data);
+  data.written = DerivativeSupport{};
 }
 
 // Only where the term's derivatives can be nonzero: most terms touch a block of Lxx or a

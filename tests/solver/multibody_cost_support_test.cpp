@@ -71,14 +71,24 @@ int expectDenseSums(ShootingProblem& problem, const std::vector<Eigen::VectorXd>
   return checked;
 }
 
-TEST(SolverCostSupport, WalkingBenchmarkSumsEqualTheDenseSums) {
+WalkingBenchmark q12Walk() {
   WalkingBenchmarkOptions options;
   options.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
-  const auto walk = buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
-  // Away from the standing pose as well, where the swing and CoM terms have nonzero residuals.
-  std::mt19937 rng(3);
+  return buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
+}
+
+// Random states for every knot, away from the standing pose, where the swing and CoM terms have
+// nonzero residuals.
+std::vector<Eigen::VectorXd> randomStates(const WalkingBenchmark& walk, unsigned seed) {
+  std::mt19937 rng(seed);
   std::vector<Eigen::VectorXd> xs = walk.xs;
   for (auto& x : xs) x = randomState(*q12Model(), rng, 0.5);
+  return xs;
+}
+
+TEST(SolverCostSupport, WalkingBenchmarkSumsEqualTheDenseSums) {
+  const auto walk = q12Walk();
+  const std::vector<Eigen::VectorXd> xs = randomStates(walk, 3);
   EXPECT_EQ(expectDenseSums(*walk.problem, walk.xs, walk.us), walk.problem->T() - 3);
   EXPECT_EQ(expectDenseSums(*walk.problem, xs, walk.us), walk.problem->T() - 3);
 }
@@ -86,12 +96,8 @@ TEST(SolverCostSupport, WalkingBenchmarkSumsEqualTheDenseSums) {
 // The sums are zeroed only where the previous evaluation wrote: switching terms off (here every
 // other one, then all but the first) must leave nothing of them behind.
 TEST(SolverCostSupport, DeactivatedTermsLeaveNothingBehind) {
-  WalkingBenchmarkOptions options;
-  options.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
-  const auto walk = buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
-  std::mt19937 rng(5);
-  std::vector<Eigen::VectorXd> xs = walk.xs;
-  for (auto& x : xs) x = randomState(*q12Model(), rng, 0.5);
+  const auto walk = q12Walk();
+  const std::vector<Eigen::VectorXd> xs = randomStates(walk, 5);
   auto& problem = *walk.problem;
   EXPECT_EQ(expectDenseSums(problem, xs, walk.us), problem.T() - 3);
   auto forEachCostSum = [&](auto&& f) {
