@@ -160,8 +160,19 @@ void IntegratedActionModelEuler::structuredStepDerivatives(IntegratedActionDataE
   EulerWorkspace& ws = workspaceOf(d, state());
   // The blocks of Jx, Jδ that are not identity, which the factors describe.
   state().JintegrateDenseBlocks(x, d.dx, d.Jx, d.Jdx);
-  const auto& Bx = d.Jx;
+  TransitionFactors& f = d.factors;
+  f.valid = true;
+  f.nb = nb;
+  f.c = dt_;
+  f.hq = dt2;
+  f.hv = dt_;
+  f.Jx = &d.Jx;
+  f.Jdx = &d.Jdx;
+  f.Ax = &dd.Fx;
+  f.Au = &dd.Fu;
+  if (!d.dense_transitions) return;
 
+  const auto& Bx = d.Jx;
   d.Fx.topRows(nv).noalias() = dd.Fx * dt2;
   d.Fx.topRightCorner(nv, nv).diagonal().array() += dt_;
   d.Fx.bottomRows(nv).noalias() = dd.Fx * dt_;
@@ -176,17 +187,6 @@ void IntegratedActionModelEuler::structuredStepDerivatives(IntegratedActionDataE
   }
   d.Fx.topLeftCorner(nb, nb) += Bx;
   d.Fx.diagonal().tail(state().ndx() - nb).array() += 1.0;
-
-  TransitionFactors& f = d.factors;
-  f.valid = true;
-  f.nb = nb;
-  f.c = dt_;
-  f.hq = dt2;
-  f.hv = dt_;
-  f.Jx = &d.Jx;
-  f.Jdx = &d.Jdx;
-  f.Ax = &dd.Fx;
-  f.Au = &dd.Fu;
 }
 
 void IntegratedActionModelEuler::calcDiff(ActionDataAbstract& data, ConstVectorRef x) const {

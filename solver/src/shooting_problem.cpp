@@ -30,6 +30,13 @@ ShootingProblem::ShootingProblem(Eigen::VectorXd x0, std::vector<ModelPtr> runni
 void ShootingProblem::adopt(const ActionModelAbstract& model, ActionDataAbstract& data) {
   for (auto& scratch : scratch_) model.reserveScratch(*scratch);
   data.lendScratch(*scratch_.front());
+  data.dense_transitions = dense_transitions_;
+}
+
+void ShootingProblem::setDenseTransitions(bool dense) {
+  dense_transitions_ = dense;
+  for (auto& data : running_data_) data->dense_transitions = dense;
+  terminal_data_->dense_transitions = dense;
 }
 
 void ShootingProblem::checkModel(const ModelPtr& model) const {

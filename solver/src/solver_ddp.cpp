@@ -101,6 +101,9 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
   if (maxiter < 0) throw std::invalid_argument("solve: maxiter must be >= 0");
   const auto start = Clock::now();
   timings_ = SolverTimings{};
+  if (problem_->denseTransitions() == use_transition_factors) {
+    problem_->setDenseTransitions(!use_transition_factors);
+  }
   is_feasible_ = is_feasible;
   was_feasible_ = false;
   xreg_ = std::isnan(reg_init) ? reg_min : reg_init;

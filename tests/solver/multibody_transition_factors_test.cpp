@@ -3,7 +3,9 @@
 // value function and gains as the dense one.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "multibody_test_support.hpp"
 #include "quadmpc/solver/multibody/walking_benchmark.hpp"
@@ -54,6 +56,54 @@ TEST(SolverTransitionFactors, ReproduceTheDenseEulerJacobians) {
     EXPECT_LT(relative(denseFromFactors(d.factors), F), 1e-13) << "knot " << k;
   }
   EXPECT_EQ(factored, problem.T() - 3);  // every contact knot; the impulse knots are dense
+}
+
+// With the factors alone asked for, calcDiff leaves the dense Fx, Fu of the factored knots as
+// they were (NaN here) and fills the same factors; knots without factors still form them.
+TEST(SolverTransitionFactors, FactorsAloneLeaveTheDenseJacobiansUnformed) {
+  const WalkingBenchmark walk = q12Walk();
+  auto& problem = *walk.problem;
+  problem.calc(walk.xs, walk.us);
+  problem.calcDiff(walk.xs, walk.us);
+  std::vector<Eigen::MatrixXd> dense_factors;  // [Jx_nb Jδ_nb; Ax Au] per knot, dense pass
+  auto stacked = [](const TransitionFactors& f) {
+    const int nb = f.nb;
+    Eigen::MatrixXd s = Eigen::MatrixXd::Zero(2 * nb + f.Ax->rows(), f.Ax->cols() + f.Au->cols());
+    s.topLeftCorner(nb, nb) = f.Jx->topLeftCorner(nb, nb);
+    s.block(nb, 0, nb, nb) = f.Jdx->topLeftCorner(nb, nb);
+    s.bottomRows(f.Ax->rows()) << *f.Ax, *f.Au;
+    return s;
+  };
+  for (int k = 0; k < problem.T(); ++k) {
+    ActionDataAbstract& d = problem.runningData(k);
+    dense_factors.push_back(d.factors.valid ? stacked(d.factors) : Eigen::MatrixXd());
+    d.Fx.setConstant(std::numeric_limits<double>::quiet_NaN());
+    d.Fu.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  problem.setDenseTransitions(false);
+  EXPECT_FALSE(problem.denseTransitions());
+  problem.calcDiff(walk.xs, walk.us);
+  for (int k = 0; k < problem.T(); ++k) {
+    const ActionDataAbstract& d = problem.runningData(k);
+    EXPECT_FALSE(d.dense_transitions);
+    if (d.factors.valid) {
+      EXPECT_TRUE(d.Fx.array().isNaN().all()) << "knot " << k;
+      EXPECT_TRUE(d.Fu.array().isNaN().all()) << "knot " << k;
+      EXPECT_EQ(stacked(d.factors), dense_factors[static_cast<std::size_t>(k)]) << "knot " << k;
+    } else {
+      EXPECT_TRUE(d.Fx.allFinite()) << "knot " << k;  // an impulse knot: dense only
+    }
+  }
+  // A solve sets what it reads: the factors only, or the dense Jacobians.
+  SolverFDDP solver(walk.problem);
+  solver.solve(walk.xs, walk.us, 1);
+  EXPECT_FALSE(problem.denseTransitions());
+  solver.use_transition_factors = false;
+  solver.solve(walk.xs, walk.us, 1);
+  EXPECT_TRUE(problem.denseTransitions());
+  for (int k = 0; k < problem.T(); ++k) {
+    EXPECT_TRUE(problem.runningData(k).Fx.allFinite()) << "knot " << k;
+  }
 }
 
 // One knot: Q += [Fx Fu]ᵀ·V'·[Fx Fu], q += [Fx Fu]ᵀ·v' from the factors equal the dense products,

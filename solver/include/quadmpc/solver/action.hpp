@@ -47,6 +47,10 @@ struct ActionDataAbstract : ScratchBinding {
   Eigen::MatrixXd Lxu;        // ndx × nu
   Eigen::VectorXd r;          // nr: stacked residual, when the model exposes one
   TransitionFactors factors;  // optional factored Fx, Fu (see above)
+  // Whether calcDiff forms the dense Fx, Fu where it also fills valid factors. A solver that
+  // reads only the factors turns it off: the dense ndx × ndx product is then neither computed
+  // nor written (a tenth of a knot's derivative work), and Fx, Fu keep older values.
+  bool dense_transitions = true;
   // Where Lx … Lxu may be nonzero after calcDiff (zero elsewhere): everywhere unless the model
   // knows better (the Euler step of a cost sum), so that readers can skip the rest.
   DerivativeSupport cost_support;

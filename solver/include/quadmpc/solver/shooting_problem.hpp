@@ -57,6 +57,11 @@ class ShootingProblem {
   void setThreads(int threads);
   int threads() const { return threads_; }
 
+  // Whether calcDiff forms every knot's dense Fx, Fu also where factors describe them
+  // (ActionDataAbstract::dense_transitions); on by default, kept for knots swapped in later.
+  void setDenseTransitions(bool dense);
+  bool denseTransitions() const { return dense_transitions_; }
+
  private:
   enum class Pass { kCalc, kCalcDiff, kBoth };
   double evaluate(const std::vector<Eigen::VectorXd>& xs, const std::vector<Eigen::VectorXd>& us,
@@ -74,6 +79,7 @@ class ShootingProblem {
   ModelPtr terminal_;
   DataPtr terminal_data_;
   int threads_ = 1;
+  bool dense_transitions_ = true;
   std::vector<std::unique_ptr<Scratch>> scratch_;  // one per thread (at least threads_)
 };
 

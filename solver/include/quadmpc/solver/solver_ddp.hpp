@@ -91,7 +91,9 @@ class SolverDDP {
   // Evaluate the initial guess with the models' fused calcAndDiff (its time counts as calc_diff).
   bool fused_first_evaluation = false;
   // Use the knots' factored transition Jacobians (TransitionFactors) in the backward pass when
-  // they provide them; false forces the dense [Fx Fu] products (same result to rounding).
+  // they provide them; false forces the dense [Fx Fu] products (same result to rounding). While
+  // on, a solve asks the problem for the factors alone (ShootingProblem::setDenseTransitions):
+  // the knots' dense Fx, Fu are then not formed where factors describe them.
   bool use_transition_factors = true;
 
  protected:
