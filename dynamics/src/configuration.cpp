@@ -41,17 +41,31 @@ void difference(const Model& model, const Eigen::Ref<const VectorX>& q0,
   v_out.segment(ov, nj) = q1.segment(oq, nj) - q0.segment(oq, nj);
 }
 
+namespace {
+
+// M·exp(δ)·exp(ν) = M·exp(ν)·exp(Ad(exp(ν)⁻¹)·δ)
+Matrix6 integrateBaseFirst(const Eigen::Ref<const VectorX>& v) {
+  return exp6(v.head<6>()).inverse().toActionMatrix();
+}
+
+}  // namespace
+
 void dIntegrate(const Model& model, const Eigen::Ref<const VectorX>& q,
                 const Eigen::Ref<const VectorX>& v, Eigen::Ref<MatrixX> J, Argument arg) {
   (void)q;
   J.setIdentity();
   if (!model.floating()) return;
   if (arg == Argument::First) {
-    // M·exp(δ)·exp(ν) = M·exp(ν)·exp(Ad(exp(ν)⁻¹)·δ)
-    J.topLeftCorner<6, 6>() = exp6(v.head<6>()).inverse().toActionMatrix();
+    J.topLeftCorner<6, 6>() = integrateBaseFirst(v);
   } else {
     J.topLeftCorner<6, 6>() = jexp6(v.head<6>());
   }
+}
+
+void dIntegrateBaseBlocks(const Eigen::Ref<const VectorX>& v, Eigen::Ref<MatrixX> first,
+                          Eigen::Ref<MatrixX> second) {
+  first.topLeftCorner<6, 6>() = integrateBaseFirst(v);
+  second.topLeftCorner<6, 6>() = jexp6(v.head<6>());
 }
 
 void dDifference(const Model& model, const Eigen::Ref<const VectorX>& q0,

@@ -108,13 +108,8 @@ void StateMultibody::JintegrateDenseBlocks(ConstVectorRef x, ConstVectorRef dx, 
                                            MatrixRef Bdx) const {
   const int nb = jacobianDenseBlock();
   if (nb == 0) return;
-  const int nq_ = nq(), nv_ = nv();
-  baseBlock(nv_, nb, Bx, [&](auto& J) {
-    dynamics::dIntegrate(*model_, x.head(nq_), dx.head(nv_), J, dynamics::Argument::First);
-  });
-  baseBlock(nv_, nb, Bdx, [&](auto& J) {
-    dynamics::dIntegrate(*model_, x.head(nq_), dx.head(nv_), J, dynamics::Argument::Second);
-  });
+  (void)x;  // the integrate Jacobians of a free flyer depend on the step alone
+  dynamics::dIntegrateBaseBlocks(dx.head(nv()), Bx, Bdx);
 }
 
 void StateMultibody::multiplyJintegrateDx(ConstVectorRef x, ConstVectorRef dx, ConstMatrixRef A,

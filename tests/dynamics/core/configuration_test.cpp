@@ -136,6 +136,14 @@ TEST_P(ConfigurationOnRobots, IntegrateAndDifferenceJacobiansMatchFiniteDifferen
     EXPECT_LT(relativeError(Jv, fv), 1e-6);
     EXPECT_LT(relativeError(J0, f0), 1e-6);
     EXPECT_LT(relativeError(J1, f1), 1e-6);
+    if (m.floating()) {
+      // The base blocks alone: the finite-difference Jacobians' 6 x 6 corners (the rest of
+      // them is identity, checked above through the whole Jacobians).
+      qd::MatrixX B0(6, 6), B1(6, 6);
+      qd::dIntegrateBaseBlocks(v, B0, B1);
+      EXPECT_LT(relativeError(B0, fq.topLeftCorner(6, 6)), 1e-6);
+      EXPECT_LT(relativeError(B1, fv.topLeftCorner(6, 6)), 1e-6);
+    }
   }
 }
 

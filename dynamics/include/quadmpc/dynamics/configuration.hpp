@@ -20,6 +20,11 @@ enum class Argument { First, Second };
 // Jacobian (nv x nv) of integrate(q, v) with respect to q (First) or v (Second).
 void dIntegrate(const Model& model, const Eigen::Ref<const VectorX>& q,
                 const Eigen::Ref<const VectorX>& v, Eigen::Ref<MatrixX> J, Argument arg);
+// The floating base's 6 x 6 blocks of both dIntegrate Jacobians, outside of which they are
+// identity: what a caller that stores only the nontrivial part needs, without forming nv x nv.
+// v: the velocity (its first six entries are read). Requires a floating base.
+void dIntegrateBaseBlocks(const Eigen::Ref<const VectorX>& v, Eigen::Ref<MatrixX> first,
+                          Eigen::Ref<MatrixX> second);
 // Jacobian (nv x nv) of difference(q0, q1) with respect to q0 (First) or q1 (Second).
 void dDifference(const Model& model, const Eigen::Ref<const VectorX>& q0,
                  const Eigen::Ref<const VectorX>& q1, Eigen::Ref<MatrixX> J, Argument arg);
