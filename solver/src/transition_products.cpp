@@ -11,7 +11,6 @@ TransitionProducts::TransitionProducts(int ndx, int nu_max) : ndx_(ndx), nv_(ndx
   VJd_ = Eigen::MatrixXd::Zero(ndx, nv_);
   P_ = Eigen::MatrixXd::Zero(ndx, nv_);
   Y_ = Eigen::MatrixXd::Zero(ndx, m);
-  Mt_ = Eigen::MatrixXd::Zero(m, nv_);
   Gt_ = Eigen::MatrixXd::Zero(ndx, nv_);
   g_ = Eigen::VectorXd::Zero(ndx);
   r_ = Eigen::VectorXd::Zero(nv_);
@@ -42,9 +41,12 @@ auto view(Matrix& A) {
 struct Operands {
   Index ndx, nv, nb, nu;
   double c, hq, hv;
-  View<const double> V, Bx, Bd, Ax, Au;  // Bx, Bδ: the leading nb × nb blocks of Jx, Jδ
+  View<const double> V, Bx, Bd;  // Bx, Bδ: the leading nb × nb blocks of Jx, Jδ
+  // Axᵀ (ndx × nv) and Auᵀ (nu × nv): the row-major Ax, Au read as column-major transposes, so
+  // a column of Mᵀ is contiguous (what the Mᵀ·R sweeps stream) and a column of M is a row of it.
+  View<const double> AxT, AuT;
   const double* vx;
-  View<double> VJd, P, Y, Mt, Gt, Qxx, Qxu, Quu;
+  View<double> VJd, P, Y, Gt, Qxx, Qxu, Quu;
   double* g;  // Gt·Y(:nb, j) (2·nb)
   double* r;  // one column of R = Hᵀ·Jδᵀ·Y, then Hᵀ·Jδᵀ·V'x (nv)
   double* w;  // one column of Jxᵀ·Y + Nᵀ·Jδᵀ·Y (ndx)
@@ -78,13 +80,6 @@ void accumulateColumns(const Operands& o) {
     double* p = o.P.col(j);
     for (Index i = 0; i < ndx; ++i) p[i] = hq * a[i] + hv * b[i];
   }
-  // M = [Ax Au] transposed, so that the rows of Mᵀ·R below are contiguous.
-  for (Index i = 0; i < ndx; ++i) {
-    for (Index k = 0; k < nv; ++k) o.Mt(i, k) = o.Ax(k, i);
-  }
-  for (Index i = ndx; i < m; ++i) {
-    for (Index k = 0; k < nv; ++k) o.Mt(i, k) = o.Au(k, i - ndx);
-  }
 
   // Gt = [Bδᵀ; Bxᵀ] (2·nb × nb): the corrections of the first nb rows of Jδᵀ·Y and Jxᵀ·Y.
   for (Index l = 0; l < nb; ++l) {
@@ -107,8 +102,9 @@ void accumulateColumns(const Operands& o) {
     } else if (j >= ndx) {
       for (Index i = 0; i < ndx; ++i) y[i] = 0.0;
     }
-    const double* mj = j < ndx ? o.Ax.col(j) : o.Au.col(j - ndx);
-    sweep(y, Terms{o.P.data, o.P.ld, mj, 1, nv}, 0, ndx);
+    const Terms pm = j < ndx ? Terms{o.P.data, o.P.ld, o.AxT.data + j, o.AxT.ld, nv}
+                             : Terms{o.P.data, o.P.ld, o.AuT.data + (j - ndx), o.AuT.ld, nv};
+    sweep(y, pm, 0, ndx);
 
     // R(:, j) = Hᵀ·(Jδᵀ·Y)(:, j), where (Jδᵀ·Y)_q differs from Y_q in its first nb rows, and
     // w = (Jxᵀ·Y + Nᵀ·Jδᵀ·Y)(:, j); both take [Bδᵀ; Bxᵀ]·Y(:nb, j), formed in one sweep.
@@ -130,7 +126,7 @@ void accumulateColumns(const Operands& o) {
 
     // Q(:, j) += w + (Mᵀ·R)(:, j) on the rows kept: Qxx's lower triangle, all of Qxu (the
     // column-major form the gains solve reads) and Quu's lower triangle.
-    const Terms mr{o.Mt.data, o.Mt.ld, r, 1, nv};
+    const Terms mr{o.AxT.data, o.AxT.ld, r, 1, nv};
     if (j < ndx) {
       double* qj = o.Qxx.col(j);
       for (Index i = j; i < ndx; ++i) qj[i] += w[i];
@@ -140,7 +136,7 @@ void accumulateColumns(const Operands& o) {
       double* qj = o.Qxu.col(a);
       for (Index i = 0; i < ndx; ++i) qj[i] += w[i];
       sweep(qj, mr, 0, ndx);
-      sweep(o.Quu.col(a), Terms{o.Mt.data + ndx, o.Mt.ld, r, 1, nv}, a, o.nu);
+      sweep(o.Quu.col(a), Terms{o.AuT.data, o.AuT.ld, r, 1, nv}, a, o.nu);
     }
   }
 
@@ -164,19 +160,40 @@ void accumulateColumns(const Operands& o) {
     q[nv + i] += c * o.z[i];
     o.r[i] = hq * o.z[i] + hv * vx[nv + i];
   }
-  sweep(q, Terms{o.Mt.data, o.Mt.ld, o.r, 1, nv}, 0, ndx);
-  sweep(o.qu, Terms{o.Mt.data + ndx, o.Mt.ld, o.r, 1, nv}, 0, o.nu);
+  sweep(q, Terms{o.AxT.data, o.AxT.ld, o.r, 1, nv}, 0, ndx);
+  sweep(o.qu, Terms{o.AuT.data, o.AuT.ld, o.r, 1, nv}, 0, o.nu);
 }
 
 }  // namespace
 
 void TransitionProducts::accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx,
                                     const Eigen::VectorXd& Vx, QBlocks Q) {
-  const Operands o{ndx_,       nv_,        f.nb,        f.Au->cols(), f.c,         f.hq,
-                   f.hv,       view(Vxx),  view(*f.Jx), view(*f.Jdx), view(*f.Ax), view(*f.Au),
-                   Vx.data(),  view(VJd_), view(P_),    view(Y_),     view(Mt_),   view(Gt_),
-                   view(Q.xx), view(Q.xu), view(Q.uu),  g_.data(),    r_.data(),   w_.data(),
-                   z_.data(),  Q.x.data(), Q.u.data()};
+  const Operands o{ndx_,
+                   nv_,
+                   f.nb,
+                   f.Au->cols(),
+                   f.c,
+                   f.hq,
+                   f.hv,
+                   view(Vxx),
+                   view(*f.Jx),
+                   view(*f.Jdx),
+                   View<const double>{f.Ax->data(), f.Ax->outerStride()},
+                   View<const double>{f.Au->data(), f.Au->outerStride()},
+                   Vx.data(),
+                   view(VJd_),
+                   view(P_),
+                   view(Y_),
+                   view(Gt_),
+                   view(Q.xx),
+                   view(Q.xu),
+                   view(Q.uu),
+                   g_.data(),
+                   r_.data(),
+                   w_.data(),
+                   z_.data(),
+                   Q.x.data(),
+                   Q.u.data()};
   accumulateColumns(o);
 }
 

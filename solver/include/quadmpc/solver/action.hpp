@@ -27,8 +27,8 @@ struct TransitionFactors {
   // Leading nb × nb blocks are read; the pointed-to matrices belong to the same knot's data.
   const Eigen::MatrixXd* Jx = nullptr;   // ndx × ndx
   const Eigen::MatrixXd* Jdx = nullptr;  // ndx × ndx
-  const Eigen::MatrixXd* Ax = nullptr;   // nv × ndx
-  const Eigen::MatrixXd* Au = nullptr;   // nv × nu
+  const RowMatrixXd* Ax = nullptr;       // nv × ndx
+  const RowMatrixXd* Au = nullptr;       // nv × nu
 };
 
 // The work space of the model's calls is the ScratchBinding's (scratch.hpp).

@@ -20,13 +20,15 @@ struct DifferentialActionDataAbstract : DataCollectorAbstract, ScratchBinding {
 
   double cost = 0.0;
   Eigen::VectorXd xout;  // nv: acceleration
-  Eigen::MatrixXd Fx;    // nv × ndx
-  Eigen::MatrixXd Fu;    // nv × nu
-  Eigen::VectorXd Lx;    // ndx
-  Eigen::VectorXd Lu;    // nu
-  Eigen::MatrixXd Lxx;   // ndx × ndx
-  Eigen::MatrixXd Luu;   // nu × nu
-  Eigen::MatrixXd Lxu;   // ndx × nu
+  // Row-major: the rigid-body algorithms produce the acceleration derivatives by rows, and the
+  // backward pass reads them by rows (TransitionFactors), so neither side transposes them.
+  RowMatrixXd Fx;       // nv × ndx
+  RowMatrixXd Fu;       // nv × nu
+  Eigen::VectorXd Lx;   // ndx
+  Eigen::VectorXd Lu;   // nu
+  Eigen::MatrixXd Lxx;  // ndx × ndx
+  Eigen::MatrixXd Luu;  // nu × nu
+  Eigen::MatrixXd Lxu;  // ndx × nu
   // Where Lx … Lxu may be nonzero after calcDiff (zero elsewhere): everywhere unless the model
   // knows better (a cost sum's union of term supports).
   DerivativeSupport cost_support;

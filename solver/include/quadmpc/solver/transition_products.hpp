@@ -37,7 +37,6 @@ class TransitionProducts {
   Eigen::MatrixXd VJd_;  // first nb columns of V'xx·Jδ                 ndx × nb (nb ≤ nv)
   Eigen::MatrixXd P_;    // V'xx·Jδ·H                                   ndx × nv
   Eigen::MatrixXd Y_;    // V'xx·[Fx Fu]                                ndx × (ndx + nu)
-  Eigen::MatrixXd Mt_;   // [Ax Au]ᵀ                                    (ndx + nu) × nv
   Eigen::MatrixXd Gt_;   // [Bδᵀ; Bxᵀ]                                 2·nb × nb
   Eigen::VectorXd g_;    // Gt·Y(:nb, j)                                2·nb
   Eigen::VectorXd r_;    // one column of Hᵀ·Jδᵀ·Y, then Hᵀ·Jδᵀ·V'x      nv

@@ -9,6 +9,7 @@ using VectorRef = Eigen::Ref<Eigen::VectorXd>;
 using ConstVectorRef = const Eigen::Ref<const Eigen::VectorXd>&;
 using MatrixRef = Eigen::Ref<Eigen::MatrixXd>;
 using ConstMatrixRef = const Eigen::Ref<const Eigen::MatrixXd>&;
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Which Jacobians of a two-argument state operation to compute.
 enum class Jacobian { kFirst, kSecond, kBoth };
