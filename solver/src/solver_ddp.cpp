@@ -48,6 +48,7 @@ SolverDDP::SolverDDP(std::shared_ptr<ShootingProblem> problem)
   dx_.assign(states, Eigen::VectorXd::Zero(ndx));
   Vx_.assign(states, Eigen::VectorXd::Zero(ndx));
   Vxx_.assign(states, Eigen::MatrixXd::Zero(ndx, ndx));
+  Vxx_f_.assign(states, Eigen::VectorXd::Zero(ndx));
   for (int t = 0; t < T; ++t) {
     const int nu = problem_->runningModel(t).nu();
     nu_.push_back(nu);
@@ -206,7 +207,10 @@ bool SolverDDP::backwardPass() {
   Vxx_[last] = dT.Lxx;
   Vx_[last] = dT.Lx;
   if (!std::isnan(xreg_)) Vxx_[last].diagonal().array() += xreg_;
-  if (!is_feasible_) Vx_[last].noalias() += Vxx_[last] * fs_[last];
+  if (!is_feasible_) {
+    Vxx_f_[last].noalias() = Vxx_[last] * fs_[last];
+    Vx_[last] += Vxx_f_[last];
+  }
 
   for (int t = T - 1; t >= 0; --t) {
     const auto i = static_cast<std::size_t>(t);
@@ -231,7 +235,11 @@ bool SolverDDP::backwardPass() {
     // Mirror the lower triangle: Vxx is exactly symmetric, and the next knot reads it whole.
     mirrorLower(Vxx);
     if (!std::isnan(xreg_)) Vxx.diagonal().array() += xreg_;
-    if (!is_feasible_) kernels::addProduct(Vx, Vxx, fs_[i]);
+    if (!is_feasible_) {
+      Vxx_f_[i].setZero();
+      kernels::addProduct(Vxx_f_[i], Vxx, fs_[i]);
+      Vx += Vxx_f_[i];
+    }
     if (!std::isfinite(Vx.lpNorm<Eigen::Infinity>()) ||
         !std::isfinite(Vxx.lpNorm<Eigen::Infinity>())) {
       return false;

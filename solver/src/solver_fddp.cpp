@@ -10,16 +10,14 @@ void SolverFDDP::updateExpectedImprovement() {
   const std::size_t last = fs_.size() - 1;
   if (!is_feasible_) {
     dg_ -= Vx_[last].dot(fs_[last]);
-    dx_scaled_.noalias() = Vxx_[last] * fs_[last];
-    dq_ += fs_[last].dot(dx_scaled_);
+    dq_ += fs_[last].dot(Vxx_f_[last]);
   }
   for (std::size_t t = 0; t < k_.size(); ++t) {
     dg_ += Qu_[t].dot(k_[t]);
     dq_ -= k_[t].dot(Quuk_[t]);
     if (!is_feasible_) {
       dg_ -= Vx_[t].dot(fs_[t]);
-      dx_scaled_.noalias() = Vxx_[t] * fs_[t];
-      dq_ += fs_[t].dot(dx_scaled_);
+      dq_ += fs_[t].dot(Vxx_f_[t]);
     }
   }
 }
@@ -31,8 +29,7 @@ void SolverFDDP::expectedImprovement() {
     const StateAbstract& state = problem_->state();
     for (std::size_t t = 0; t < fs_.size(); ++t) {
       state.diff(xs_try_[t], xs_[t], dx_[t]);
-      dx_scaled_.noalias() = Vxx_[t] * dx_[t];
-      dv -= fs_[t].dot(dx_scaled_);
+      dv -= Vxx_f_[t].dot(dx_[t]);
     }
   }
   d0_ = dg_ + dv;

@@ -124,6 +124,10 @@ class SolverDDP {
   std::vector<Eigen::VectorXd> dx_;  // x_try ⊖ x̄ per knot, T+1
   std::vector<Eigen::VectorXd> Vx_;  // gap-corrected value gradient Vx + Vxx·f̄, T+1
   std::vector<Eigen::MatrixXd> Vxx_;
+  // Vxx·f̄ per knot (T+1), formed while Vxx is hot in the backward pass: the gap correction of
+  // Vx adds it, and FDDP's expected improvement needs only these vectors (Vxx being symmetric,
+  // f̄ᵀ·Vxx·δx = (Vxx·f̄)·δx) instead of rereading every knot's Vxx from memory per trial.
+  std::vector<Eigen::VectorXd> Vxx_f_;
   std::vector<Eigen::VectorXd> Qu_, k_, Quuk_;
   std::vector<Eigen::MatrixXd> Quu_, Qxu_, K_;
   Eigen::MatrixXd Quu_factor_;
