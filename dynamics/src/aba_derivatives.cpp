@@ -3,6 +3,7 @@
 // The world-frame sweep that yields M and h also prepares the derivative pass, so the whole
 // costs one kinematic sweep, two backward sweeps and the branch-sparse solves.
 #include "contact_system.hpp"
+#include "non_finite_guard.hpp"
 #include "quadmpc/dynamics/crba.hpp"
 #include "quadmpc/dynamics/derivatives.hpp"
 #include "world_passes.hpp"
@@ -13,6 +14,7 @@ void computeABADerivatives(const Model& model, Data& data, const Eigen::Ref<cons
                            const Eigen::Ref<const VectorX>& v,
                            const Eigen::Ref<const VectorX>& tau) {
   static const ContactSet kNoContacts{};
+  detail::beginGuardedCall(data);
   detail::prepareContactSystem(model, data, q, v, kNoContacts, true, &tau);
   detail::solveContactSystem(model, data, tau, kNoContacts);
   detail::accelerationPass(model, data, v, data.ddq, nullptr, true);
@@ -22,6 +24,7 @@ void computeABADerivatives(const Model& model, Data& data, const Eigen::Ref<cons
   data.ddq_dtau.setIdentity();
   solveMassMatrixRows(model, data, data.ddq_dtau);
   data.Minv = data.ddq_dtau;
+  detail::endGuardedCall(data, q, v, tau, data.ddq, data.ddq_dx, data.ddq_dtau);
 }
 
 }  // namespace quadmpc::dynamics

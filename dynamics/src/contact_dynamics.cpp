@@ -5,6 +5,7 @@
 
 #include "contact_system.hpp"
 #include "dense_rows.hpp"
+#include "non_finite_guard.hpp"
 #include "quadmpc/dynamics/crba.hpp"
 #include "world_passes.hpp"
 
@@ -138,8 +139,10 @@ void solveContactSystem(const Model& model, Data& data, const Eigen::Ref<const V
 const VectorX& contactDynamics(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q,
                                const Eigen::Ref<const VectorX>& v,
                                const Eigen::Ref<const VectorX>& tau, const ContactSet& contacts) {
+  detail::beginGuardedCall(data);
   detail::prepareContactSystem(model, data, q, v, contacts, false, &tau);
   detail::solveContactSystem(model, data, tau, contacts);
+  detail::endGuardedCall(data, q, v, tau, data.ddq);
   return data.ddq;
 }
 
@@ -147,14 +150,17 @@ const VectorX& impulseDynamics(const Model& model, Data& data, const Eigen::Ref<
                                const Eigen::Ref<const VectorX>& v_before,
                                const ContactSet& contacts, double restitution) {
   const int nr = contacts.rows();
+  detail::beginGuardedCall(data);
   detail::prepareContactSystem(model, data, q, v_before, contacts, false);
   // Λ = -(J·M⁻¹·Jᵀ)⁻¹·(1 + e)·J·v⁻, then v⁺ = v⁻ + M⁻¹·Jᵀ·Λ.
   data.lambda.resize(nr);
   data.ddq = v_before;
-  if (nr == 0) return data.ddq;
-  data.lambda.noalias() = -(1.0 + restitution) * (data.Jc.topRows(nr) * v_before);
-  detail::choleskySolveRows(data.JMinvJt_chol, Eigen::Map<RowMatrixX>(data.lambda.data(), nr, 1));
-  data.ddq.noalias() += data.MinvJcT.leftCols(nr) * data.lambda;
+  if (nr > 0) {
+    data.lambda.noalias() = -(1.0 + restitution) * (data.Jc.topRows(nr) * v_before);
+    detail::choleskySolveRows(data.JMinvJt_chol, Eigen::Map<RowMatrixX>(data.lambda.data(), nr, 1));
+    data.ddq.noalias() += data.MinvJcT.leftCols(nr) * data.lambda;
+  }
+  detail::endGuardedCall(data, q, v_before, data.ddq);
   return data.ddq;
 }
 

@@ -4,6 +4,7 @@
 #include "contact_system.hpp"
 #include "dense_rows.hpp"
 #include "mass_solves.hpp"
+#include "non_finite_guard.hpp"
 #include "quadmpc/dynamics/crba.hpp"
 #include "quadmpc/dynamics/derivatives.hpp"
 #include "world_passes.hpp"
@@ -229,6 +230,7 @@ void computeContactDynamicsDerivatives(const Model& model, Data& data,
                                        const ContactSet& contacts, int first_tau_column) {
   const int nr = contacts.rows();
   const int nt = model.nv - first_tau_column;  // the ∂/∂τ columns asked for
+  detail::beginGuardedCall(data);
   detail::prepareContactSystem(model, data, q, v, contacts, true, &tau);
   detail::solveContactSystem(model, data, tau, contacts);
   detail::contactWrenches(model, data, contacts);
@@ -244,11 +246,14 @@ void computeContactDynamicsDerivatives(const Model& model, Data& data,
   Zt.setZero();
   for (int k = 0; k < nt; ++k) Zt(first_tau_column + k, k) = 1.0;  // [0; I]
   solveMassMatrixRows(model, data, Zt);
-  if (nr == 0) return;
-  auto dlambda_t = data.dlambda_dtau.topRightCorner(nr, nt);
-  dlambda_t = -data.MinvJcT.bottomLeftCorner(nt, nr).transpose();
-  detail::choleskySolveRows(data.JMinvJt_chol, dlambda_t);
-  detail::addProductRows(data.MinvJcT.leftCols(nr), dlambda_t, Zt);
+  if (nr > 0) {
+    auto dlambda_t = data.dlambda_dtau.topRightCorner(nr, nt);
+    dlambda_t = -data.MinvJcT.bottomLeftCorner(nt, nr).transpose();
+    detail::choleskySolveRows(data.JMinvJt_chol, dlambda_t);
+    detail::addProductRows(data.MinvJcT.leftCols(nr), dlambda_t, Zt);
+  }
+  // ∂λ and ∂/∂τ enter ddq_dx (through the KKT solve) or share its factors: its check covers them.
+  detail::endGuardedCall(data, q, v, tau, data.ddq, data.ddq_dx);
 }
 
 }  // namespace quadmpc::dynamics

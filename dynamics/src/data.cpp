@@ -74,4 +74,39 @@ Data::Data(const Model& model) {
   tmp_nv = VectorX::Zero(nv);
 }
 
+void Data::restoreZeros() {
+  std::fill(liMi.begin(), liMi.end(), SE3::Identity());
+  std::fill(oMi.begin(), oMi.end(), SE3::Identity());
+  std::fill(oMf.begin(), oMf.end(), SE3::Identity());
+  for (auto* motions : {&v, &a, &a_gf, &ov, &oa_gf}) {
+    std::fill(motions->begin(), motions->end(), Motion::Zero());
+  }
+  for (auto* forces : {&f, &pa, &obias, &of, &fext}) {
+    std::fill(forces->begin(), forces->end(), Force::Zero());
+  }
+  for (auto* matrices : {&Ycrb, &Ia, &oY, &oBcrb}) {
+    std::fill(matrices->begin(), matrices->end(), Matrix6::Zero());
+  }
+  std::fill(U.begin(), U.end(), Vector6::Zero());
+  for (auto* m : {&J, &dJ, &P, &Q, &dW, &dU, &dC}) m->setZero();
+  for (auto* x : {&tau, &nle, &g, &ddq, &Dinv, &u, &a_free, &tmp_nv}) x->setZero();
+  for (auto* m : {&M, &Minv, &Mfactor, &Jc}) m->setZero();
+  for (auto* m : {&dtau_dx, &ddq_dx, &ddq_dtau, &dlambda_dx, &dlambda_dtau, &dgamma_dx, &dpoint,
+                  &force_turn, &MinvJcT}) {
+    m->setZero();
+  }
+  Jcom.setZero();
+  std::fill(subtree_mass.begin(), subtree_mass.end(), 0.0);
+  std::fill(subtree_com.begin(), subtree_com.end(), Vector3::Zero());
+  mass = 0.0;
+  com.setZero();
+  vcom.setZero();
+  gamma.setZero();
+  JMinvJt.setZero();
+  JMinvJt_chol.setZero();
+  lambda.setZero();
+  contact_solve_ok = true;
+  free_acceleration_solved = false;
+}
+
 }  // namespace quadmpc::dynamics

@@ -5,6 +5,7 @@
 //   ∂v⁺/∂v⁻ = I - (1 + e)·M⁻¹·Jᵀ·(J·M⁻¹·Jᵀ)⁻¹·J,   ∂Λ/∂v⁻ = -(1 + e)·(J·M⁻¹·Jᵀ)⁻¹·J.
 #include "contact_system.hpp"
 #include "dense_rows.hpp"
+#include "non_finite_guard.hpp"
 #include "quadmpc/dynamics/crba.hpp"
 #include "quadmpc/dynamics/derivatives.hpp"
 #include "quadmpc/dynamics/frame_derivatives.hpp"
@@ -48,6 +49,7 @@ void computeImpulseDynamicsDerivatives(const Model& model, Data& data,
   // Leave the kinematics at the state (q, v⁻), as impulseDynamics does, for whoever reads the
   // velocities next (costs on the same knot).
   detail::kinematicsPass(model, data, q, v_before, false);
+  detail::endGuardedCall(data, q, v_before, data.ddq, data.ddq_dx, data.dlambda_dx.topRows(nr));
 }
 
 }  // namespace quadmpc::dynamics

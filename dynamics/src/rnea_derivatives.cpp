@@ -13,6 +13,7 @@
 //   ∂τ_k/∂q_m = J_k·(J_m ×* F_m - Ycrb_m·u_m + Bcrb_m·w_m),
 //   ∂τ_k/∂v_m = J_k·(-Bcrb_m·J_m + Ycrb_m·c_m).
 // M(j, k) = J_j·P_k comes for free. The passes live in world_passes.cpp.
+#include "non_finite_guard.hpp"
 #include "quadmpc/dynamics/derivatives.hpp"
 #include "world_passes.hpp"
 
@@ -22,10 +23,12 @@ namespace {
 void rneaDerivatives(const Model& model, Data& data, const Eigen::Ref<const VectorX>& q,
                      const Eigen::Ref<const VectorX>& v, const Eigen::Ref<const VectorX>& a,
                      const std::vector<Force>* fext) {
+  detail::beginGuardedCall(data);
   detail::kinematicsPass(model, data, q, v, true);
   detail::accelerationPass(model, data, v, a, fext, true);
   detail::compositePass(model, data, true, false, a);
   detail::derivativePass(model, data, a);
+  detail::endGuardedCall(data, q, v, a, data.tau, data.dtau_dx);
 }
 
 }  // namespace

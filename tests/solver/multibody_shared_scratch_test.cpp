@@ -5,6 +5,8 @@
 // of its own evaluated alone.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "multibody_test_support.hpp"
 #include "quadmpc/solver/integrated_euler.hpp"
 #include "quadmpc/solver/multibody/contact_fwd_dynamics.hpp"
@@ -66,6 +68,36 @@ TEST(SolverSharedScratch, KnotsSeeNothingOfOtherKnotsThroughTheThreadsWorkSpace)
       ASSERT_NE(alone->owned_scratch, nullptr);
       model.calc(*alone, xs[i], us[i]);
       model.calcDiff(*alone, xs[i], us[i]);
+      expectSameKnot(problem.runningData(k), *alone, k);
+    }
+  }
+}
+
+// A trajectory that diverged to Inf (the line search rejects it, but its knots were evaluated)
+// leaves nothing in the threads' work space: the next evaluation of a sane trajectory equals
+// that of knots with work spaces of their own, every knot bit for bit.
+TEST(SolverSharedScratch, ADivergedTrajectoryLeavesNoNonFiniteNumbersBehind) {
+  WalkingBenchmarkOptions options;
+  options.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
+  const auto walk = buildWalkingBenchmark(q12Model(), q12StandingState(*q12Model()), options);
+  auto& problem = *walk.problem;
+  std::vector<Eigen::VectorXd> diverged = walk.xs;
+  for (std::size_t k = 20; k < diverged.size(); ++k) {
+    diverged[k][8] = std::numeric_limits<double>::infinity();  // a joint angle
+  }
+  for (int threads : {1, 2}) {
+    problem.setThreads(threads);
+    problem.calc(diverged, walk.us);
+    problem.calcDiff(diverged, walk.us);
+    EXPECT_FALSE(problem.runningData(30).Lx.allFinite());
+    problem.calc(walk.xs, walk.us);
+    problem.calcDiff(walk.xs, walk.us);
+    for (int k = 0; k < problem.T(); ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const ActionModelAbstract& model = problem.runningModel(k);
+      auto alone = model.createData();
+      model.calc(*alone, walk.xs[i], walk.us[i]);
+      model.calcDiff(*alone, walk.xs[i], walk.us[i]);
       expectSameKnot(problem.runningData(k), *alone, k);
     }
   }

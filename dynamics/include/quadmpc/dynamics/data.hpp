@@ -115,6 +115,16 @@ struct Data {
   VectorX a_free;                         // M⁻¹·(τ - h)
   bool free_acceleration_solved = false;  // a_free came with the contact system's preparation
   VectorX tmp_nv;                         // scratch of size nv
+
+  // NaN or Inf in a call's arguments or results. The branch-sparse passes write the entries on
+  // the kinematic paths only and rely on the rest staying at the zeros Data was built with; a
+  // non-finite number spreads over whole rows (0·NaN is NaN) into entries that no later call
+  // overwrites, so one bad call would make every later result NaN. The algorithms that write
+  // such matrices therefore set this flag after a non-finite call, and the next call begins
+  // with restoreZeros().
+  bool tainted = false;
+  // Every quantity back to the value the constructor gave it, sizes kept (no allocation).
+  void restoreZeros();
 };
 
 }  // namespace quadmpc::dynamics
