@@ -14,7 +14,6 @@ CostData::CostData(const CostModelResidual& model, DataCollectorAbstract* shared
       activation(model.activation().createData()),
       ArrRx(Eigen::MatrixXd::Zero(model.residual().nr(), model.state().ndx())),
       ArrRu(Eigen::MatrixXd::Zero(model.residual().nr(), model.nu())),
-      RxT(Eigen::MatrixXd::Zero(model.state().ndx(), model.residual().nr())),
       support(model.residual().derivativeSupport()) {}
 
 CostModelResidual::CostModelResidual(std::shared_ptr<ResidualModelAbstract> residual,

@@ -63,52 +63,132 @@ void CostSum::calc(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const 
   }
 }
 
+namespace {
+
+DerivativeSupport unite(const DerivativeSupport& a, const DerivativeSupport& b) {
+  DerivativeSupport s;
+  s.x_block = std::max(a.x_block, b.x_block);
+  s.x_diagonal = a.x_diagonal || b.x_diagonal;
+  s.u = a.u || b.u;
+  s.u_diagonal = s.u && (!a.u || a.u_diagonal) && (!b.u || b.u_diagonal);
+  s.xu = a.xu || b.xu;
+  return s;
+}
+
+// Whether everything inner lets be nonzero lies in outer (conservatively: a diagonal of inner
+// beyond outer's block counts as outside unless outer has the diagonal too).
+bool contains(const DerivativeSupport& outer, const DerivativeSupport& inner) {
+  return inner.x_block <= outer.x_block && (!inner.x_diagonal || outer.x_diagonal) &&
+         (!inner.u || (outer.u && (inner.u_diagonal || !outer.u_diagonal))) &&
+         (!inner.xu || outer.xu);
+}
+
+// The parts of the sums no term has written yet in this calcDiff: the first term to reach one
+// assigns it (w·term) instead of adding to zeros, so the sums need no clearing beforehand.
+struct Unwritten {
+  bool x_block = true;  // Lx's head, Lxx's leading block (the union's x_block)
+  bool x_tail = true;   // Lx's entries and Lxx's diagonal beyond the union's block
+  bool u = true;        // Lu
+  bool uu = true;       // Luu (its diagonal when the union's is diagonal)
+  bool xu = true;       // Lxu
+};
+
+// Assigns or adds w·block.
+template <typename Target, typename Source>
+void put(bool assign, double w, Target&& target, const Source& source) {
+  if (assign) {
+    target.noalias() = w * source;
+  } else {
+    target.noalias() += w * source;
+  }
+}
+
+// The leading n × n blocks, column by column: plain loops the compiler vectorizes, with less
+// set-up a column than Eigen's expressions of run-time size.
+void putBlock(bool assign, double w, int n, Eigen::MatrixXd& target,
+              const Eigen::MatrixXd& source) {
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* __restrict out = target.data() + j * target.outerStride();
+    const double* __restrict in = source.data() + j * source.outerStride();
+    if (assign) {
+      for (int i = 0; i < n; ++i) out[i] = w * in[i];
+    } else {
+      for (int i = 0; i < n; ++i) out[i] += w * in[i];
+    }
+  }
+}
+
+// data += w·(term derivatives) over the term's support only (most terms touch a block of Lxx or
+// a diagonal; whole ndx × ndx sums per term were a large share of the cost derivatives).
+// block: the union's x_block, which only the first term handed in may reach.
+void accumulate(double w, const CostData& d, int block, Unwritten& unwritten, CostSumData& data) {
+  const DerivativeSupport& s = d.support;
+  const int n = s.x_block;
+  if (n > 0) {
+    const bool assign = unwritten.x_block;  // only when n is the union's block
+    put(assign, w, data.Lx.head(n), d.Lx.head(n));
+    putBlock(assign, w, n, data.Lxx, d.Lxx);
+  }
+  unwritten.x_block = false;
+  if (s.x_diagonal) {
+    // Inside the union's block (written by the first term) the diagonal adds; beyond it, the
+    // first term with a diagonal assigns.
+    const int inside = block - n;
+    data.Lx.segment(n, inside).noalias() += w * d.Lx.segment(n, inside);
+    data.Lxx.diagonal().segment(n, inside) += w * d.Lxx.diagonal().segment(n, inside);
+    const int rest = static_cast<int>(d.Lx.size()) - block;
+    put(unwritten.x_tail, w, data.Lx.tail(rest), d.Lx.tail(rest));
+    put(unwritten.x_tail, w, data.Lxx.diagonal().tail(rest), d.Lxx.diagonal().tail(rest));
+    unwritten.x_tail = false;
+  }
+  if (s.u) {
+    put(unwritten.u, w, data.Lu, d.Lu);
+    if (s.u_diagonal) {
+      put(unwritten.uu, w, data.Luu.diagonal(), d.Luu.diagonal());
+    } else {
+      put(unwritten.uu, w, data.Luu, d.Luu);
+    }
+    unwritten.u = unwritten.uu = false;
+  }
+  if (s.xu) {
+    put(unwritten.xu, w, data.Lxu, d.Lxu);
+    unwritten.xu = false;
+  }
+}
+
+}  // namespace
+
 void CostSum::calcDiff(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const {
-  clearWritten(data);
+  DerivativeSupport support;
+  std::size_t widest = terms_.size();  // the first active term of the largest x_block
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const Term& t = terms_[i];
     if (!t.active) continue;
     CostData& d = *data.terms[i];
     t.cost->calcDiff(d, x, u);
-    addWeighted(t.weight, d, data);
-  }
-}
-
-void CostSum::clearWritten(CostSumData& data) {
-  detail::clearOnSupport(data.written, data);
-  data.written = DerivativeSupport{};
-}
-
-// Only where the term's derivatives can be nonzero: most terms touch a block of Lxx or a
-// diagonal, and whole ndx × ndx sums per term were a large share of the cost derivatives.
-void CostSum::addWeighted(double w, const CostData& d, CostSumData& data) const {
-  const DerivativeSupport& s = d.support;
-  DerivativeSupport& written = data.written;
-  written.u_diagonal =
-      s.u ? (written.u ? written.u_diagonal : true) && s.u_diagonal : written.u_diagonal;
-  written.x_block = std::max(written.x_block, s.x_block);
-  written.x_diagonal = written.x_diagonal || s.x_diagonal;
-  written.u = written.u || s.u;
-  written.xu = written.xu || s.xu;
-  const int n = s.x_block;
-  if (n > 0) {
-    data.Lx.head(n).noalias() += w * d.Lx.head(n);
-    data.Lxx.topLeftCorner(n, n).noalias() += w * d.Lxx.topLeftCorner(n, n);
-  }
-  if (s.x_diagonal) {
-    const int rest = static_cast<int>(d.Lx.size()) - n;
-    data.Lx.tail(rest).noalias() += w * d.Lx.tail(rest);
-    data.Lxx.diagonal().tail(rest) += w * d.Lxx.diagonal().tail(rest);
-  }
-  if (s.u) {
-    data.Lu.noalias() += w * d.Lu;
-    if (s.u_diagonal) {
-      data.Luu.diagonal() += w * d.Luu.diagonal();
-    } else {
-      data.Luu.noalias() += w * d.Luu;
+    support = unite(support, d.support);
+    if (widest == terms_.size() || d.support.x_block > data.terms[widest]->support.x_block) {
+      widest = i;
     }
   }
-  if (s.xu) data.Lxu.noalias() += w * d.Lxu;
+  // What the last evaluation wrote and this one will not assign (a term switched off) is
+  // zeroed; so is Luu where a diagonal term would assign only its diagonal.
+  if (!contains(support, data.written)) detail::clearOnSupport(data.written, data);
+  Unwritten unwritten;
+  if (support.u && !support.u_diagonal) {
+    data.Luu.setZero();
+    unwritten.uu = false;
+  }
+  // The widest term first: it assigns the union's whole block. The sums' order of addition
+  // differs from the terms' by rounding only.
+  if (widest < terms_.size()) {
+    accumulate(terms_[widest].weight, *data.terms[widest], support.x_block, unwritten, data);
+  }
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    if (!terms_[i].active || i == widest) continue;
+    accumulate(terms_[i].weight, *data.terms[i], support.x_block, unwritten, data);
+  }
+  data.written = support;
 }
 
 std::unique_ptr<CostSumData> CostSum::createData(DataCollectorAbstract* shared) const {

@@ -82,10 +82,20 @@ void ResidualState::gaussNewton(const ResidualData& R, const ActivationData& A, 
   }
   // Rx = blkdiag(B, I) with B the leading nb × nb block: only B needs products. Off the block
   // and the diagonal, Lxx keeps the zeros it was created with (derivativeSupport).
+  const Eigen::Index rest = R.Rx.cols() - nb;
+  c.Lx.tail(rest) = A.Ar.tail(rest);
+  c.Lxx.diagonal().tail(rest) = A.Arr.tail(rest);
+  if (nb == 6) {
+    // A free flyer's block, at a size known to the compiler: the products are unrolled instead
+    // of going through Eigen's run-time-sized loops (most of this function's work).
+    const Eigen::Matrix<double, 6, 6> B = R.Rx.topLeftCorner<6, 6>();
+    const Eigen::Matrix<double, 6, 6> ArrB = A.Arr.head<6>().asDiagonal() * B;
+    c.Lx.head<6>().noalias() = B.transpose() * A.Ar.head<6>();
+    c.Lxx.topLeftCorner<6, 6>().noalias() = B.transpose() * ArrB;
+    return;
+  }
   const auto B = R.Rx.topLeftCorner(nb, nb);
-  c.Lx = A.Ar;
   c.Lx.head(nb).noalias() = B.transpose() * A.Ar.head(nb);
-  c.Lxx.diagonal() = A.Arr;
   c.ArrRx.topLeftCorner(nb, nb).noalias() = A.Arr.head(nb).asDiagonal() * B;
   c.Lxx.topLeftCorner(nb, nb).noalias() = B.transpose() * c.ArrRx.topLeftCorner(nb, nb);
 }

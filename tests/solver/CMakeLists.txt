@@ -30,3 +30,5 @@ quadmpc_add_gtest(solver_multibody_cost_support_test SOURCES multibody_cost_supp
   LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_multibody_shared_scratch_test SOURCES multibody_shared_scratch_test.cpp
   LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_multibody_gauss_newton_test SOURCES multibody_gauss_newton_test.cpp
+  LIBS quadmpc::solver)

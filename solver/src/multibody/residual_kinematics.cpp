@@ -1,10 +1,11 @@
 #include "quadmpc/solver/multibody/residual_kinematics.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 #include "quadmpc/dynamics/kinematics.hpp"
 #include "quadmpc/solver/cost.hpp"
-#include "quadmpc/solver/dense_kernels.hpp"
 
 namespace quadmpc::solver {
 namespace {
@@ -40,11 +41,48 @@ Motion cross(const Motion& a, const Motion& b) {
   return out;
 }
 
+// Lx = Rqᵀ·Ar and Lqq = Rqᵀ·diag(Arr)·Rq on the dofs' entries, rows and columns, for nr = 3:
+// one 3-term dot product an entry, each entry below the diagonal mirrored above it. At 9 to 18
+// dofs this is a fraction of what a general product (or an Eigen expression of run-time size,
+// or vector loops over the dofs, both tried) spends in set-up.
+void gaussNewtonOnDofs(const ResidualData& R, const ActivationData& A, CostData& c,
+                       std::span<const int> dofs) {
+  using ConstColumnMap = Eigen::Map<const Eigen::Vector3d>;
+  // Column j of the 3 × ndx Rx starts at Rq + 3·j (ArrRx has the same layout).
+  const double* Rq = R.Rx.data();
+  double* ArrRq = c.ArrRx.data();
+  const ConstColumnMap Ar(A.Ar.data()), Arr(A.Arr.data());
+  for (const int j : dofs) {
+    const ConstColumnMap Rj(Rq + 3 * j);
+    Eigen::Map<Eigen::Vector3d>(ArrRq + 3 * j) = Arr.cwiseProduct(Rj);
+    c.Lx[j] = Rj.dot(Ar);
+  }
+  const Eigen::Index ld = c.Lxx.outerStride();
+  double* L = c.Lxx.data();
+  const std::size_t n = dofs.size();
+  for (std::size_t b = 0; b < n; ++b) {
+    const Eigen::Index j = dofs[b];
+    const ConstColumnMap ArrRj(ArrRq + 3 * j);
+    double* column_j = L + j * ld;
+    double* row_j = L + j;
+    for (std::size_t a = b; a < n; ++a) {
+      const Eigen::Index i = dofs[a];
+      const double v = ConstColumnMap(Rq + 3 * i).dot(ArrRj);
+      column_j[i] = v;
+      row_j[i * ld] = v;
+    }
+  }
+}
+
 }  // namespace
 
 ResidualModelMultibody::ResidualModelMultibody(std::shared_ptr<const StateMultibody> state, int nr,
                                                int nu)
-    : ResidualModelAbstract(state, nr, nu), model_(checkedState(state).modelPtr()) {}
+    : ResidualModelAbstract(state, nr, nu),
+      model_(checkedState(state).modelPtr()),
+      all_dofs_(static_cast<std::size_t>(model_->nv)) {
+  std::iota(all_dofs_.begin(), all_dofs_.end(), 0);
+}
 
 std::unique_ptr<ResidualData> ResidualModelMultibody::createData(
     DataCollectorAbstract* shared) const {
@@ -53,19 +91,15 @@ std::unique_ptr<ResidualData> ResidualModelMultibody::createData(
 }
 
 void ResidualModelMultibody::configurationGaussNewton(const ResidualData& R,
-                                                      const ActivationData& A, CostData& c) const {
-  // Outside the q block the derivatives keep their initial zeros (configurationSupport).
-  const int nv = model_->nv;
-  const auto Rq = R.Rx.leftCols(nv);
-  c.Lx.head(nv).noalias() = Rq.transpose() * A.Ar;
-  c.ArrRx.leftCols(nv).noalias() = A.Arr.asDiagonal() * Rq;
-  // Rqᵀ·(Arr·Rq) as a sum of nr columns of Rqᵀ (the dense kernel's form; a coefficient-wise
-  // product of these shapes was the largest part of the cost derivatives).
-  auto RqT = c.RxT.topRows(nv);
-  RqT = Rq.transpose();
-  auto Lqq = c.Lxx.topLeftCorner(nv, nv);
-  Lqq.setZero();
-  kernels::addProduct(Lqq, RqT, c.ArrRx.leftCols(nv));
+                                                      const ActivationData& A, CostData& c,
+                                                      std::span<const int> dofs) const {
+  // Outside the dofs' rows and columns the derivatives keep their initial zeros (within
+  // configurationSupport).
+  if (nr() == 3) {
+    gaussNewtonOnDofs(R, A, c, dofs);
+  } else {
+    ResidualModelAbstract::gaussNewton(R, A, c);  // dense, for rows counts not seen yet
+  }
 }
 
 DerivativeSupport ResidualModelMultibody::configurationSupport() const {
@@ -79,6 +113,11 @@ ResidualFrameTranslation::ResidualFrameTranslation(std::shared_ptr<const StateMu
                                                    int nu)
     : ResidualModelMultibody(state, 3, nu), frame_(frame), reference_(reference) {
   checkFrame(robot(), frame, "ResidualFrameTranslation");
+  const auto& model = robot();
+  for (int k = model.lastDofOnPath(model.frames[frame_].body); k >= 0; k = model.dof_parent[k]) {
+    path_dofs_.push_back(k);
+  }
+  std::reverse(path_dofs_.begin(), path_dofs_.end());
 }
 
 void ResidualFrameTranslation::calc(ResidualData& data, ConstVectorRef, ConstVectorRef) const {
@@ -89,12 +128,11 @@ void ResidualFrameTranslation::calc(ResidualData& data, ConstVectorRef, ConstVec
 void ResidualFrameTranslation::calcDiff(ResidualData& data, ConstVectorRef x,
                                         ConstVectorRef u) const {
   calc(data, x, u);
-  const auto& model = robot();
   const auto& pin = workspaceOf(data);
   const Vector3& p = pin.oMf[frame_].p;
-  // Only the dofs on the frame's path to the root move it; the rest stay zero.
-  data.Rx.setZero();
-  for (int k = model.lastDofOnPath(model.frames[frame_].body); k >= 0; k = model.dof_parent[k]) {
+  // Only the dofs on the frame's path to the root move it: the other columns are never written
+  // and keep the zeros the data was created with.
+  for (const int k : path_dofs_) {
     const Motion Jk = pin.J.col(k);
     data.Rx.col(k) = Jk.head<3>() + Jk.tail<3>().cross(p);
   }

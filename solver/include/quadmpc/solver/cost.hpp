@@ -19,7 +19,6 @@ struct CostData {
   std::unique_ptr<ActivationData> activation;
   Eigen::MatrixXd ArrRx;      // nr × ndx: diag(Arr)·Rx
   Eigen::MatrixXd ArrRu;      // nr × nu
-  Eigen::MatrixXd RxT;        // ndx × nr: Rxᵀ, for products that want contiguous columns of it
   DerivativeSupport support;  // the residual's: where Lx … Lxu can be nonzero
 };
 

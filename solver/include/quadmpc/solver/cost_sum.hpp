@@ -49,8 +49,9 @@ struct CostSumData {
   Eigen::MatrixXd& Luu;
   Eigen::MatrixXd& Lxu;
   std::vector<std::unique_ptr<CostData>> terms;
-  // Where the sums may be nonzero: the union of the supports added since they were last zeroed,
-  // so the next calcDiff zeroes that and not all of Lxx (nothing before the first calcDiff).
+  // Where the sums may be nonzero: the union of the supports of the terms the last calcDiff
+  // added (nothing before the first). The next calcDiff assigns its own union rather than adding
+  // to zeros, and zeroes beforehand only if that would leave part of this unwritten.
   DerivativeSupport written;
 };
 
@@ -87,11 +88,6 @@ class CostSum {
   int nu() const { return nu_; }
 
  private:
-  // Zeroes data's sums where they may be nonzero (data.written).
-  static void clearWritten(CostSumData& data);
-  // data += w·(term derivatives), over the term's DerivativeSupport only.
-  void addWeighted(double w, const CostData& d, CostSumData& data) const;
-
   std::shared_ptr<const StateAbstract> state_;
   int nu_;
   std::vector<Term> terms_;

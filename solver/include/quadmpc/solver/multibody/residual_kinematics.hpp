@@ -4,6 +4,8 @@
 // (MultibodySharedData), and write Jacobians on the state manifold (ndx = 2·nv columns).
 // References change in place, without allocation.
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "quadmpc/solver/multibody/shared_data.hpp"
 #include "quadmpc/solver/multibody/state_multibody.hpp"
@@ -20,14 +22,19 @@ class ResidualModelMultibody : public ResidualModelAbstract {
 
  protected:
   // Gauss-Newton products for residuals of the configuration only (Rx = [Rq, 0], Ru = 0), as
-  // frame positions and the CoM: only the q block is multiplied.
+  // frame positions and the CoM, whose Rq columns outside dofs (distinct, < nv) are zero: with
+  // 3 rows only the entries of Lx and the rows/columns of Lxx at dofs are written (the rest
+  // keeps its initial zeros); other row counts take the dense default.
   void configurationGaussNewton(const ResidualData& data, const ActivationData& activation,
-                                CostData& cost) const;
+                                CostData& cost, std::span<const int> dofs) const;
   // What configurationGaussNewton writes: Lx, Lxx in their q entries / q block.
   DerivativeSupport configurationSupport() const;
+  // 0, 1, …, nv − 1: every dof, for residuals with dense Rq.
+  std::span<const int> allDofs() const { return all_dofs_; }
 
  private:
   std::shared_ptr<const dynamics::Model> model_;
+  std::vector<int> all_dofs_;
 };
 
 // r = p_frame − p_ref: the frame origin's world position error (3, world axes).
@@ -37,9 +44,10 @@ class ResidualFrameTranslation final : public ResidualModelMultibody {
                            const Eigen::Vector3d& reference, int nu);
   void calc(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
+  // Products over the path's dofs only (9 of 18 for a quadruped's foot).
   void gaussNewton(const ResidualData& data, const ActivationData& activation,
                    CostData& cost) const override {
-    configurationGaussNewton(data, activation, cost);
+    configurationGaussNewton(data, activation, cost, path_dofs_);
   }
   DerivativeSupport derivativeSupport() const override { return configurationSupport(); }
   void setReference(const Eigen::Vector3d& reference) { reference_ = reference; }
@@ -49,6 +57,9 @@ class ResidualFrameTranslation final : public ResidualModelMultibody {
  private:
   int frame_;
   Eigen::Vector3d reference_;
+  // The dofs on the frame's path to the root, ascending: the only columns of Rq that can be
+  // nonzero (the others stay at the zeros ResidualData starts with).
+  std::vector<int> path_dofs_;
 };
 
 // r = [v; ω] − ref: the frame's spatial velocity at its origin with world axes
@@ -75,7 +86,7 @@ class ResidualCoMPosition final : public ResidualModelMultibody {
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
   void gaussNewton(const ResidualData& data, const ActivationData& activation,
                    CostData& cost) const override {
-    configurationGaussNewton(data, activation, cost);
+    configurationGaussNewton(data, activation, cost, allDofs());
   }
   DerivativeSupport derivativeSupport() const override { return configurationSupport(); }
   void setReference(const Eigen::Vector3d& reference) { reference_ = reference; }
