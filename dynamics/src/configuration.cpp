@@ -68,19 +68,23 @@ void dIntegrateBaseBlocks(const Eigen::Ref<const VectorX>& v, Eigen::Ref<MatrixX
   second.topLeftCorner<6, 6>() = jexp6(v.head<6>());
 }
 
+void dDifferenceBaseBlock(const Eigen::Ref<const VectorX>& q0, const Eigen::Ref<const VectorX>& q1,
+                          Eigen::Ref<MatrixX> block, Argument arg) {
+  const SE3 M = basePose(q0).inverse() * basePose(q1);
+  const Matrix6 Jlog = jlog6(log6(M));
+  if (arg == Argument::Second) {
+    block.topLeftCorner<6, 6>() = Jlog;
+  } else {
+    // log((M0·exp(δ))⁻¹·M1) = log(M·exp(-Ad(M⁻¹)·δ))
+    block.topLeftCorner<6, 6>().noalias() = -Jlog * M.inverse().toActionMatrix();
+  }
+}
+
 void dDifference(const Model& model, const Eigen::Ref<const VectorX>& q0,
                  const Eigen::Ref<const VectorX>& q1, Eigen::Ref<MatrixX> J, Argument arg) {
   J.setIdentity();
   if (arg == Argument::First) J.diagonal().setConstant(-1.0);
-  if (!model.floating()) return;
-  const SE3 M = basePose(q0).inverse() * basePose(q1);
-  const Matrix6 Jlog = jlog6(log6(M));
-  if (arg == Argument::Second) {
-    J.topLeftCorner<6, 6>() = Jlog;
-  } else {
-    // log((M0·exp(δ))⁻¹·M1) = log(M·exp(-Ad(M⁻¹)·δ))
-    J.topLeftCorner<6, 6>().noalias() = -Jlog * M.inverse().toActionMatrix();
-  }
+  if (model.floating()) dDifferenceBaseBlock(q0, q1, J, arg);
 }
 
 double yawOf(const Eigen::Quaterniond& q) {

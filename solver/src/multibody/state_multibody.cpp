@@ -12,26 +12,6 @@ const dynamics::Model& checked(const std::shared_ptr<const dynamics::Model>& mod
   return *model;
 }
 
-// Configuration Jacobians of up to this many dofs are formed on the stack (32 kB) when only
-// their base block is wanted; larger robots use the heap.
-constexpr int kStackDofs = 64;
-using StackMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStackDofs, kStackDofs>;
-
-// The base block of a configuration Jacobian formed by fill(nv × nv work space).
-template <typename Fill>
-void baseBlock(int nv, int nb, MatrixRef block, Fill&& fill) {
-  if (nv <= kStackDofs) {
-    StackMatrix J(nv, nv);
-    fill(J);
-    block = J.topLeftCorner(nb, nb);
-  } else {
-    Eigen::MatrixXd J(nv, nv);
-    fill(J);
-    block = J.topLeftCorner(nb, nb);
-  }
-}
-
 }  // namespace
 
 StateMultibody::StateMultibody(std::shared_ptr<const dynamics::Model> model)
@@ -100,8 +80,7 @@ void StateMultibody::JdiffDenseBlock(ConstVectorRef x0, ConstVectorRef x1, Matri
   const int nq_ = nq();
   const auto arg =
       which == Jacobian::kFirst ? dynamics::Argument::First : dynamics::Argument::Second;
-  baseBlock(nv(), nb, block,
-            [&](auto& J) { dynamics::dDifference(*model_, x0.head(nq_), x1.head(nq_), J, arg); });
+  dynamics::dDifferenceBaseBlock(x0.head(nq_), x1.head(nq_), block, arg);
 }
 
 void StateMultibody::JintegrateDenseBlocks(ConstVectorRef x, ConstVectorRef dx, MatrixRef Bx,

@@ -143,6 +143,10 @@ TEST_P(ConfigurationOnRobots, IntegrateAndDifferenceJacobiansMatchFiniteDifferen
       qd::dIntegrateBaseBlocks(v, B0, B1);
       EXPECT_LT(relativeError(B0, fq.topLeftCorner(6, 6)), 1e-6);
       EXPECT_LT(relativeError(B1, fv.topLeftCorner(6, 6)), 1e-6);
+      qd::dDifferenceBaseBlock(q, q1, B0, qd::Argument::First);
+      qd::dDifferenceBaseBlock(q, q1, B1, qd::Argument::Second);
+      EXPECT_LT(relativeError(B0, f0.topLeftCorner(6, 6)), 1e-6);
+      EXPECT_LT(relativeError(B1, f1.topLeftCorner(6, 6)), 1e-6);
     }
   }
 }

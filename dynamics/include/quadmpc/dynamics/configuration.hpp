@@ -25,6 +25,10 @@ void dIntegrate(const Model& model, const Eigen::Ref<const VectorX>& q,
 // v: the velocity (its first six entries are read). Requires a floating base.
 void dIntegrateBaseBlocks(const Eigen::Ref<const VectorX>& v, Eigen::Ref<MatrixX> first,
                           Eigen::Ref<MatrixX> second);
+// The floating base's 6 x 6 block of dDifference (the rest is identity, negated for First).
+// Requires a floating base.
+void dDifferenceBaseBlock(const Eigen::Ref<const VectorX>& q0, const Eigen::Ref<const VectorX>& q1,
+                          Eigen::Ref<MatrixX> block, Argument arg);
 // Jacobian (nv x nv) of difference(q0, q1) with respect to q0 (First) or q1 (Second).
 void dDifference(const Model& model, const Eigen::Ref<const VectorX>& q0,
                  const Eigen::Ref<const VectorX>& q1, Eigen::Ref<MatrixX> J, Argument arg);
