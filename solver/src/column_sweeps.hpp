@@ -116,3 +116,141 @@ QUADMPC_SOLVER_INLINE void sweep(double* __restrict y, const Terms& t, Index beg
 }
 
 }  // namespace quadmpc::solver::detail
+
+namespace quadmpc::solver::detail {
+
+// Blocks of target columns: neighbouring columns that take the same term columns xₗ (with their
+// own coefficients) swept together. Each pack of xₗ, once loaded, feeds one accumulator per
+// target column, so a block of K columns shares the loads of x and the loop's bookkeeping that
+// K separate sweeps would each repeat, and it has K times as many independent multiply-add
+// chains in flight (a single column's chains, one per pack, are latency-bound).
+
+// The target columns of a block sweep: column k at y + k·ld, which keeps its rows from
+// first + k·stagger to the end. stagger = 1 is a block across a lower triangle's diagonal: each
+// column starts one row below the previous one, and the rows above belong to the strict upper
+// triangle, which is computed (the block shares the packs) but never stored.
+// An addend (column k at addend + k·addend_ld, all rows readable) is added to the kept rows on
+// the way, saving a pass over y.
+struct TargetColumns {
+  double* y;
+  Index ld;
+  Index first;
+  Index stagger;
+  const double* addend = nullptr;
+  Index addend_ld = 0;
+};
+
+// Two target columns of at most three packs each: twelve accumulators in the baseline build (a
+// pack is two SSE2 registers there), plus two broadcast coefficients and one product, so the
+// block fits the sixteen vector registers of both builds.
+inline constexpr int kBlockPacks = 3;
+
+// Stores the P packs of one column of the block from row i, the rows before `kept` left as
+// they were (only the first packs can reach back before it).
+template <int P>
+QUADMPC_SOLVER_INLINE void storeKeptRows(double* __restrict y, const Pack* acc, Index i,
+                                         Index kept) {
+  for (int p = 0; p < P; ++p) {
+    const Index row = i + 4 * p;
+    if (row >= kept) {
+      *reinterpret_cast<PackU*>(y + row) = acc[p];
+    } else {
+      // Lane by lane over all four (not from kept − row on), which GCC would make a memcpy call.
+      for (int lane = 0; lane < 4; ++lane) {
+        if (row + lane >= kept) y[row + lane] = acc[p][lane];
+      }
+    }
+  }
+}
+
+// acc[k][p] += b[k·b_step]·x[4·p…]: one term of a block, each loaded pack of x feeding the K
+// columns.
+template <int K, int P>
+QUADMPC_SOLVER_INLINE void addBlockTerm(Pack (*acc)[P], const double* __restrict x, const double* b,
+                                        Index b_step) {
+  double s[K];
+  for (int k = 0; k < K; ++k) s[k] = b[k * b_step];
+  for (int p = 0; p < P; ++p) {
+    const Pack xp = *reinterpret_cast<const PackU*>(x + 4 * p);
+    for (int k = 0; k < K; ++k) acc[k][p] += s[k] * xp;
+  }
+}
+
+// Rows [i, i + 4·P) of the K columns of a block, column k taking the coefficients
+// t.b + k·b_step (the terms' x are shared) and starting from y (+ the addend, if any).
+template <int K, int P>
+QUADMPC_SOLVER_INLINE void sweepBlockPacks(const TargetColumns& y, const Terms& t, Index b_step,
+                                           Index i) {
+  Pack acc[K][P];
+  for (int k = 0; k < K; ++k) {
+    for (int p = 0; p < P; ++p) {
+      acc[k][p] = *reinterpret_cast<const PackU*>(y.y + k * y.ld + i + 4 * p);
+      if (y.addend)
+        acc[k][p] += *reinterpret_cast<const PackU*>(y.addend + k * y.addend_ld + i + 4 * p);
+    }
+  }
+  // Two terms an iteration: the loop's bookkeeping (pointer steps, count, branch) is otherwise
+  // a third of its instructions at two columns of three packs.
+  const double* x = t.x + i;
+  const double* b = t.b;
+  Index l = 0;
+  for (; l + 2 <= t.count; l += 2, x += 2 * t.x_stride, b += 2 * t.b_stride) {
+    addBlockTerm<K, P>(acc, x, b, b_step);
+    addBlockTerm<K, P>(acc, x + t.x_stride, b + t.b_stride, b_step);
+  }
+  if (l < t.count) addBlockTerm<K, P>(acc, x, b, b_step);
+  for (int k = 0; k < K; ++k) storeKeptRows<P>(y.y + k * y.ld, acc[k], i, y.first + k * y.stagger);
+}
+
+// Rows [i, end) of one block, end − i a multiple of four.
+template <int K>
+QUADMPC_SOLVER_INLINE void sweepBlockWholePacks(const TargetColumns& y, const Terms& t,
+                                                Index b_step, Index i, Index end) {
+  for (; i + 4 * kBlockPacks <= end; i += 4 * kBlockPacks) {
+    sweepBlockPacks<K, kBlockPacks>(y, t, b_step, i);
+  }
+  switch ((end - i) / 4) {
+    case 2:
+      sweepBlockPacks<K, 2>(y, t, b_step, i);
+      break;
+    case 1:
+      sweepBlockPacks<K, 1>(y, t, b_step, i);
+      break;
+    default:
+      break;
+  }
+}
+
+// y(:, k) ← y(:, k) + Σₗ t.b[l·t.b_stride + k·b_step]·xₗ for the K columns of a block, on the
+// rows each keeps (y.first + k·y.stagger to end). As in sweep, the packs are laid out from the
+// end so that only the first one reaches back before y.first, into rows that are read but not
+// written; a column too short for that ends in scalar rows instead.
+template <int K>
+QUADMPC_SOLVER_INLINE void sweepBlock(const TargetColumns& y, const Terms& t, Index b_step,
+                                      Index end) {
+  const Index n = end - y.first;
+  if (n <= 0) return;
+  const Index head = end - 4 * ((n + 3) / 4);
+  if (head >= 0) {
+    sweepBlockWholePacks<K>(y, t, b_step, head, end);
+    return;
+  }
+  const Index whole = y.first + 4 * (n / 4);
+  sweepBlockWholePacks<K>(y, t, b_step, y.first, whole);
+  for (Index i = whole; i < end; ++i) {
+    double acc[K];
+    for (int k = 0; k < K; ++k) {
+      acc[k] = y.y[k * y.ld + i] + (y.addend ? y.addend[k * y.addend_ld + i] : 0.0);
+    }
+    const double* x = t.x + i;
+    const double* b = t.b;
+    for (Index l = 0; l < t.count; ++l, x += t.x_stride, b += t.b_stride) {
+      for (int k = 0; k < K; ++k) acc[k] += b[k * b_step] * *x;
+    }
+    for (int k = 0; k < K; ++k) {
+      if (i >= y.first + k * y.stagger) y.y[k * y.ld + i] = acc[k];
+    }
+  }
+}
+
+}  // namespace quadmpc::solver::detail

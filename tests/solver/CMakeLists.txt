@@ -11,6 +11,8 @@ quadmpc_add_gtest(solver_allocation_test SOURCES allocation_test.cpp LIBS quadmp
 quadmpc_add_gtest(solver_fddp_step_test SOURCES fddp_step_test.cpp LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_manifold_test SOURCES manifold_test.cpp LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_dense_kernels_test SOURCES dense_kernels_test.cpp LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_transition_products_test SOURCES transition_products_test.cpp
+  LIBS quadmpc::solver)
 # Multibody models (q12 robot): state, contact dynamics, residuals, standing/locomotion problems.
 quadmpc_add_gtest(solver_multibody_state_test SOURCES multibody_state_test.cpp
   LIBS quadmpc::solver)

@@ -5,8 +5,9 @@
 // With [Fx Fu] = [Jx 0] + Jδ·([N 0] + H·M), M = [Ax Au] (nv × (ndx + nu)), the only dense
 // products are (V'xx·Jδ·H)·M (ndx × nv × (ndx + nu)) and Mᵀ·(Hᵀ·Jδᵀ·Y) (lower triangle, inner
 // size nv): about half the multiply-adds of the dense V'xx·[Fx Fu] and [Fx Fu]ᵀ·W. Everything
-// else is a scaled sum or an nb × nb block product, done column by column in the same sweep as
-// the products (dense_kernels.hpp) so each column of the work matrices is formed in one pass.
+// else is a scaled sum or an nb × nb block product, done block of columns by block of columns in
+// the same sweeps as the products (column_sweeps.hpp), so each column of the work matrices is
+// formed in one pass and each loaded pack of P or Mᵀ feeds two target columns.
 #include "quadmpc/solver/action.hpp"
 
 namespace quadmpc::solver {
@@ -39,8 +40,8 @@ class TransitionProducts {
   Eigen::MatrixXd Y_;    // V'xx·[Fx Fu]                                ndx × (ndx + nu)
   Eigen::MatrixXd Gt_;   // [Bδᵀ; Bxᵀ]                                 2·nb × nb
   Eigen::VectorXd g_;    // Gt·Y(:nb, j)                                2·nb
-  Eigen::VectorXd r_;    // one column of Hᵀ·Jδᵀ·Y, then Hᵀ·Jδᵀ·V'x      nv
-  Eigen::VectorXd w_;    // one column of Jxᵀ·Y + Nᵀ·Jδᵀ·Y              ndx
+  Eigen::MatrixXd R_;    // a block's columns of Hᵀ·Jδᵀ·Y, then Hᵀ·Jδᵀ·V'x    nv × 2
+  Eigen::MatrixXd W_;    // a block's columns of Jxᵀ·Y + Nᵀ·Jδᵀ·Y          ndx × 2
   Eigen::VectorXd z_;    // (Jδᵀ·V'x)_q                                 nv
 };
 
