@@ -3,6 +3,8 @@
 // the kernels' four-row packs, blocks of larger matrices with an outer stride).
 #include <gtest/gtest.h>
 
+#include "dense_test_support.hpp"
+
 #include <Eigen/Cholesky>
 #include <random>
 
@@ -10,15 +12,6 @@
 
 namespace quadmpc::solver::test {
 namespace {
-
-Eigen::MatrixXd random(int rows, int cols, std::mt19937& rng) {
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
-  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return uni(rng); });
-}
-
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(1.0, b.lpNorm<Eigen::Infinity>());
-}
 
 struct Sizes {
   int rows, inner, cols;

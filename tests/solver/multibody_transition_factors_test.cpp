@@ -3,6 +3,8 @@
 // value function and gains as the dense one.
 #include <gtest/gtest.h>
 
+#include "dense_test_support.hpp"
+
 #include <limits>
 #include <random>
 #include <vector>
@@ -34,10 +36,6 @@ Eigen::MatrixXd denseFromFactors(const TransitionFactors& f) {
   Eigen::MatrixXd F = Jdx * (N + H * M);
   F.leftCols(ndx) += Jx;
   return F;
-}
-
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(1.0, b.lpNorm<Eigen::Infinity>());
 }
 
 TEST(SolverTransitionFactors, ReproduceTheDenseEulerJacobians) {

@@ -5,21 +5,14 @@
 // that are views into larger matrices (outer strides different from the row counts).
 #include <gtest/gtest.h>
 
+#include "dense_test_support.hpp"
+
 #include <random>
 
 #include "quadmpc/solver/transition_products.hpp"
 
 namespace quadmpc::solver::test {
 namespace {
-
-Eigen::MatrixXd random(int rows, int cols, std::mt19937& rng) {
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
-  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return uni(rng); });
-}
-
-double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(1.0, b.lpNorm<Eigen::Infinity>());
-}
 
 // The factors of one knot and the dense [Fx Fu] = [Jx 0] + Jδ·([N 0] + H·[Ax Au]) they stand for.
 struct RandomKnot {
