@@ -9,8 +9,10 @@ function(quadmpc_target_defaults target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(QUADMPC_NATIVE)
-    # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 headers through Eigen.
-    target_compile_options(${target} PRIVATE -march=native -Wno-maybe-uninitialized)
+    # GCC 12 reports a false -Wmaybe-uninitialized, and a false -Warray-bounds on Eigen's
+    # fixed-size 3-vectors loaded as 512-bit packs, inside its AVX-512 headers through Eigen.
+    target_compile_options(${target} PRIVATE -march=native -Wno-maybe-uninitialized
+                                             -Wno-array-bounds)
   endif()
 endfunction()
 
