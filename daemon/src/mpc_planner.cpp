@@ -256,13 +256,15 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   out.xs[knots_] = solver_->xs()[knots_];
 
   stats_.finite = finite(out);
+  stats_.gains_valid = solver_->gainsValid();
+  const bool publishable = stats_.finite && stats_.gains_valid;
   stats_.warm = have_previous_;
   stats_.cost = solver_->cost();
   stats_.gap_norm = solver_->gapNorm();
   stats_.iterations = solver_->iterations();
   stats_.velocity_command = vcmd;
   stats_.gait = scheduler_.gait();
-  if (stats_.finite) {
+  if (publishable) {
     previous_.assign(*solver_, t);
     have_previous_ = true;
   } else {
@@ -271,7 +273,7 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   }
   stats_.solve_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return stats_.finite;
+  return publishable;
 }
 
 }  // namespace quadmpc::daemon

@@ -102,6 +102,7 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
   if (maxiter < 0) throw std::invalid_argument("solve: maxiter must be >= 0");
   const auto start = Clock::now();
   timings_ = SolverTimings{};
+  gains_valid_ = false;
   if (problem_->denseTransitions() == use_transition_factors) {
     problem_->setDenseTransitions(!use_transition_factors);
   }
@@ -123,6 +124,7 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
       }
       const auto t0 = Clock::now();
       factorized = backwardPass();
+      gains_valid_ = factorized;
       timings_.backward += secondsSince(t0);
       if (!factorized) {
         increaseRegularization();

@@ -106,6 +106,27 @@ TEST(SolverLQ, DdpSolvesInOneIterationFromARollout) {
   expectMatchesRiccati(solver, ref);
 }
 
+// A control Hessian no regularization up to reg_max makes positive definite: the solve stops at
+// the regularization limit before any step and says its gains are not usable; a solvable
+// problem's are.
+TEST(SolverLQ, AnUnfactorizableKnotLeavesNoUsableGains) {
+  std::mt19937 rng(5);
+  std::vector<LinearQuadraticTerms> knots;
+  auto problem = randomLQProblem(rng, 4, 2, 10, &knots);
+  SolverFDDP solver(problem);
+  solver.solve({}, {}, 1);
+  EXPECT_TRUE(solver.gainsValid());
+
+  LinearQuadraticTerms concave = knots[6];
+  concave.R = -10.0 * solver.reg_max * Eigen::MatrixXd::Identity(2, 2);
+  concave.N.setZero();
+  problem->setRunningModel(6, std::make_shared<ActionModelLQ>(concave));
+  EXPECT_FALSE(solver.solve({}, {}, 1));
+  EXPECT_EQ(solver.stopReason(), StopReason::kRegularizationLimit);
+  EXPECT_EQ(solver.iterations(), 0);
+  EXPECT_FALSE(solver.gainsValid());
+}
+
 TEST(SolverLQ, RejectsGuessesOfTheWrongSize) {
   std::mt19937 rng(3);
   auto problem = randomLQProblem(rng, 3, 1, 5);

@@ -38,6 +38,10 @@ struct PlanStats {
   int iterations = 0;
   bool warm = false;   // started from the shifted previous solution
   bool finite = true;  // the solution had no NaN or Inf (else nothing was published)
+  // The solver completed a backward pass: its gains are usable (else nothing was published).
+  // A diverged warm start can leave every regularization failing: the policy would carry the
+  // guess and half-overwritten gains, and the next plan would warm-start from that guess.
+  bool gains_valid = true;
   Eigen::Vector3d velocity_command = Eigen::Vector3d::Zero();  // after the rate limiter
   GaitType gait = GaitType::Stand;
 };
@@ -57,8 +61,8 @@ class MpcPlanner {
   MpcPlanner(std::shared_ptr<const dynamics::Model> model, const DaemonConfig& config);
 
   // Plans from `estimate` under `command` and fills `out`. Returns false (and leaves `out`
-  // unpublishable: n = 0) when the estimate or the solution has non-finite numbers; the next
-  // plan then starts cold.
+  // unpublishable: n = 0) when the estimate or the solution has non-finite numbers or the
+  // solver produced no usable gains; the next plan then starts cold.
   bool plan(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command, Policy& out);
 
   // Forgets the warm start and the gait phase (the MPC stopped driving).

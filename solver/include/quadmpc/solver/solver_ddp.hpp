@@ -71,6 +71,11 @@ class SolverDDP {
   double uReg() const { return ureg_; }
   bool isFeasible() const { return is_feasible_; }
   StopReason stopReason() const { return stop_reason_; }
+  // Whether k and K come from a completed backward pass. A solve that stopped because no
+  // regularization made Quu positive definite (kRegularizationLimit before any step) leaves
+  // them half overwritten by the failed attempts: xs, us are then the guess and the gains
+  // must not be used.
+  bool gainsValid() const { return gains_valid_; }
   const SolverTimings& timings() const { return timings_; }
   // max over knots of ‖f̄ₖ‖∞ of the returned trajectory (including the initial-state gap
   // f̄₀ = x0 ⊖ x̄₀). Zero by construction once the trajectory is feasible (after a full step, or
@@ -149,6 +154,7 @@ class SolverDDP {
   int iter_ = 0;
   bool is_feasible_ = false;
   bool was_feasible_ = false;
+  bool gains_valid_ = false;
   StopReason stop_reason_ = StopReason::kNotRun;
   SolverTimings timings_;
 };
