@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 
 #include "alloc_counter.hpp"
 #include "quadmpc/dynamics/center_of_mass.hpp"
@@ -214,6 +215,68 @@ TEST_F(MpcPlannerTest, ABrokenEstimateIsNeverPublishedAndTheNextPlanStartsCold) 
   EXPECT_TRUE(plan());
   EXPECT_FALSE(planner_->stats().warm);
   EXPECT_TRUE(policy_->wellFormed());
+}
+
+// Stand-ups from the sitting pose seen through a noisy estimator (joint angles ±0.05 rad, joint
+// velocities off by several rad/s, the base's vertical velocity by more than 1 m/s): now and then a
+// warm start diverges and a plan is refused, but the next plan must be good again. Before the
+// dynamics restored their work space after a non-finite call, one diverged plan made every later
+// plan NaN (133 of these 1000 were).
+TEST_F(MpcPlannerTest, ANoisyStandUpNeverLeavesThePlannerStuck) {
+  const Eigen::VectorXd standing = standingState(config_, *model_);
+  Eigen::VectorXd sitting = standing.head(kNq);
+  for (int j = 0; j < model_->nj(); ++j) {
+    const auto it = config_.safety.sitting_joints.find(model_->joint_names[j]);
+    if (it != config_.safety.sitting_joints.end()) sitting[7 + j] = it->second;
+  }
+  {  // the base lowered until the lowest foot touches the ground
+    dynamics::Data data(*model_);
+    dynamics::forwardKinematics(*model_, data, sitting);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const auto& foot : config_.robot.feet) {
+      lowest = std::min(lowest,
+                        dynamics::updateFramePlacement(*model_, data, model_->frameId(foot)).p.z());
+    }
+    sitting[2] -= lowest;
+  }
+  estimate_.safety_state = static_cast<std::uint8_t>(SafetyState::StandUp);
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int refused = 0, plans = 0;
+  bool previous_refused = false;
+  for (int run = 0; run < 4; ++run) {
+    planner_ = std::make_unique<MpcPlanner>(model_, config_);
+    Eigen::VectorXd q_previous = sitting;
+    for (int i = 0; i < 250; ++i) {
+      const double s = std::min(1.0, i / 200.0), blend = s * s * (3.0 - 2.0 * s);
+      Eigen::VectorXd q = sitting + blend * (standing.head(kNq) - sitting);
+      for (int j = 0; j < kNumJoints; ++j) q[7 + j] += 0.05 * noise(rng);
+      q[2] += 0.01 * noise(rng);
+      q.segment<4>(3) =
+          Eigen::Vector4d(0.03 * noise(rng), 0.03 * noise(rng), 0.02 * noise(rng), 1.0)
+              .normalized();
+      Eigen::VectorXd v = Eigen::VectorXd::Zero(kNv);
+      for (int j = 0; j < kNumJoints; ++j) {
+        v[6 + j] = (q[7 + j] - q_previous[7 + j]) / 0.01 + 0.3 * noise(rng);
+      }
+      for (int j = 0; j < 6; ++j) v[j] = 0.1 * noise(rng);
+      v[2] += (q[2] - q_previous[2]) / 0.01;  // the height noise differentiated: ±1.4 m/s
+      q_previous = q;
+      estimate_.q = q;
+      estimate_.v = v;
+      const bool ok = plan(10'000'000 + static_cast<std::int64_t>(std::abs(noise(rng)) * 5e6));
+      ++plans;
+      if (!ok) {
+        ++refused;
+        EXPECT_FALSE(previous_refused)
+            << "two refused plans in a row, run " << run << " step " << i;
+        EXPECT_EQ(policy_->n, 0);
+      }
+      previous_refused = !ok;
+    }
+  }
+  EXPECT_EQ(plans, 1000);
+  EXPECT_LE(refused, 10) << "refused plans";
 }
 
 TEST_F(MpcPlannerTest, StandsWhenTheSafetyMachineIsNotLocomoting) {
