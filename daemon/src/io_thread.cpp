@@ -202,6 +202,12 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       solves.add(r);
       if (recorder) recorder->solve(r);
       if (!r.finite) spdlog::error("solver: non-finite solution (solve {}), not published", r.seq);
+      if (r.finite && !r.gains_valid) {
+        spdlog::error(
+            "solver: no regularization made the backward pass factorize (solve {}, cost {:g}, "
+            "gap {:g}): not published, the next plan starts cold",
+            r.seq, r.cost, r.gap_norm);
+      }
       // The first, cold solves are slow anyway: a steady overrun shows in the hundreds.
       if (r.rested >= rested_logged + (rested_logged == 0 ? 100 : 1000)) {
         spdlog::warn(

@@ -195,6 +195,7 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
     // own NaN check, and the next good estimate starts cold.
     out.n = 0;
     stats_.finite = false;
+    stats_.gains_valid = false;
     have_previous_ = false;
     return false;
   }

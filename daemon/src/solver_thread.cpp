@@ -96,6 +96,7 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     r.contacts = slot.contacts[0];
     r.warm = st.warm;
     r.finite = st.finite;
+    r.gains_valid = st.gains_valid;
     r.rested = rested;
     shared.solves.push(r);
   }

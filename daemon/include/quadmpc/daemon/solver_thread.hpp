@@ -24,6 +24,7 @@ struct SolveRecord {
   std::uint8_t contacts = 0;                       // planned contacts at knot 0
   bool warm = false;
   bool finite = true;
+  bool gains_valid = true;   // the backward pass factorized (PlanStats::gains_valid)
   std::uint64_t rested = 0;  // solves so far that the duty-cycle limit delayed
 };
 using SolveRing = SpscRing<SolveRecord, 1024>;
