@@ -30,6 +30,11 @@ function(quadmpc_add_library part)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
   quadmpc_target_defaults(${target})
+  if(QUADMPC_NATIVE)
+    # Eigen's fixed-size types change layout and alignment with the vector width: a program
+    # built without -march=native against a native library crashes, so its users inherit it.
+    target_compile_options(${target} INTERFACE -march=native)
+  endif()
   install(TARGETS ${target} EXPORT quadmpcTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -52,10 +52,12 @@ bool CommandSnapshot::velocity_timed_out(std::int64_t now_ns) const noexcept {
 
 Velocity CommandSnapshot::velocity_at(std::int64_t now_ns) const noexcept {
   if (estop_latched || !has_velocity) return {};
-  const double overdue = age_seconds(now_ns, velocity_stamp_ns) - velocity_timeout_s;
-  if (overdue <= 0.0) return velocity;
+  const double age = age_seconds(now_ns, velocity_stamp_ns);
+  // Compared before subtracting: a build that fuses the age's multiply into the subtraction
+  // (-march=native, FMA) put a command exactly at its timeout a rounding error past it.
+  if (age <= velocity_timeout_s) return velocity;
   if (velocity_decay_s <= 0.0) return {};
-  const double scale = std::max(0.0, 1.0 - overdue / velocity_decay_s);
+  const double scale = std::max(0.0, 1.0 - (age - velocity_timeout_s) / velocity_decay_s);
   return {velocity.vx * scale, velocity.vy * scale, velocity.yaw_rate * scale};
 }
 
