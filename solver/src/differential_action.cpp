@@ -10,8 +10,8 @@ DifferentialActionDataAbstract::DifferentialActionDataAbstract(
   const int ndx = model.state().ndx();
   const int nu = model.nu();
   xout = Eigen::VectorXd::Zero(nv);
-  Fx = Eigen::MatrixXd::Zero(nv, ndx);
-  Fu = Eigen::MatrixXd::Zero(nv, nu);
+  Fx = RowMatrixXd::Zero(nv, ndx);
+  Fu = RowMatrixXd::Zero(nv, nu);
   Lx = Eigen::VectorXd::Zero(ndx);
   Lu = Eigen::VectorXd::Zero(nu);
   Lxx = Eigen::MatrixXd::Zero(ndx, ndx);

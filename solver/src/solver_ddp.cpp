@@ -103,8 +103,9 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
   const auto start = Clock::now();
   timings_ = SolverTimings{};
   gains_valid_ = false;
-  if (problem_->denseTransitions() == use_transition_factors) {
-    problem_->setDenseTransitions(!use_transition_factors);
+  const bool dense_transitions = !use_transition_factors;
+  if (problem_->denseTransitions() != dense_transitions) {
+    problem_->setDenseTransitions(dense_transitions);
   }
   is_feasible_ = is_feasible;
   was_feasible_ = false;
@@ -209,10 +210,7 @@ bool SolverDDP::backwardPass() {
   Vxx_[last] = dT.Lxx;
   Vx_[last] = dT.Lx;
   if (!std::isnan(xreg_)) Vxx_[last].diagonal().array() += xreg_;
-  if (!is_feasible_) {
-    Vxx_f_[last].noalias() = Vxx_[last] * fs_[last];
-    Vx_[last] += Vxx_f_[last];
-  }
+  if (!is_feasible_) addGapTerm(last);
 
   for (int t = T - 1; t >= 0; --t) {
     const auto i = static_cast<std::size_t>(t);
@@ -237,17 +235,19 @@ bool SolverDDP::backwardPass() {
     // Mirror the lower triangle: Vxx is exactly symmetric, and the next knot reads it whole.
     mirrorLower(Vxx);
     if (!std::isnan(xreg_)) Vxx.diagonal().array() += xreg_;
-    if (!is_feasible_) {
-      Vxx_f_[i].setZero();
-      kernels::addProduct(Vxx_f_[i], Vxx, fs_[i]);
-      Vx += Vxx_f_[i];
-    }
+    if (!is_feasible_) addGapTerm(i);
     if (!std::isfinite(Vx.lpNorm<Eigen::Infinity>()) ||
         !std::isfinite(Vxx.lpNorm<Eigen::Infinity>())) {
       return false;
     }
   }
   return true;
+}
+
+void SolverDDP::addGapTerm(std::size_t i) {
+  Vxx_f_[i].setZero();
+  kernels::addProduct(Vxx_f_[i], Vxx_[i], fs_[i]);
+  Vx_[i] += Vxx_f_[i];
 }
 
 void SolverDDP::computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next) {

@@ -51,14 +51,20 @@ std::vector<TransitionRecord> drain(SafetyMachine& m) {
   return out;
 }
 
+// A stand-up request at t = 0 with every joint at `pose`: the machine starts its joint PD.
+void requestStandUpFrom(SafetyMachine& m, double pose) {
+  SafetyInputs in = healthy(0, pose);
+  in.request = SafetyRequest::StandUp;
+  m.step(in);
+}
+
 // Drives a fresh machine into `target` through the normal sequence; returns the time reached.
 std::int64_t driveTo(SafetyMachine& m, SafetyState target) {
   std::int64_t t = 0;
   if (target == SafetyState::Off) return t;
-  SafetyInputs in = healthy(t);
-  in.request = SafetyRequest::StandUp;
-  m.step(in);
+  requestStandUpFrom(m, 0.0);
   if (target == SafetyState::StandUp) return t;
+  SafetyInputs in;
   t += 1000 * kMs;
   m.step(healthy(t, 1.0));
   if (target == SafetyState::Stand) return t;
@@ -163,10 +169,8 @@ TEST(DaemonSafetyMachine, WithoutAPolicyStandUpHoldsThePoseUnderJointPd) {
 
 TEST(DaemonSafetyMachine, StandUpWaitsForAPolicyThatDoesNotSaturate) {
   SafetyMachine m(testConfig());
-  SafetyInputs in = healthy(0, 0.2);
-  in.request = SafetyRequest::StandUp;
-  m.step(in);
-  in = healthy(5000 * kMs, 1.0);
+  requestStandUpFrom(m, 0.2);
+  SafetyInputs in = healthy(5000 * kMs, 1.0);
   in.policy_saturated = true;
   EXPECT_EQ(m.step(in).state, SafetyState::StandUp);
   EXPECT_EQ(m.output().mode, ActuatorMode::JointPd);
@@ -183,10 +187,8 @@ TEST(DaemonSafetyMachine, StandUpWaitsForAPolicyThatDoesNotSaturate) {
 // once the MPC drives, the same failure damps.
 TEST(DaemonSafetyMachine, AFailedSolveHoldsTheHandoverBackAndDampsOnceTheMpcDrives) {
   SafetyMachine m(testConfig());
-  SafetyInputs in = healthy(0, 0.2);
-  in.request = SafetyRequest::StandUp;
-  m.step(in);
-  in = healthy(5000 * kMs, 1.0);
+  requestStandUpFrom(m, 0.2);
+  SafetyInputs in = healthy(5000 * kMs, 1.0);
   in.solver_failure = true;
   EXPECT_EQ(m.step(in).state, SafetyState::StandUp);
   EXPECT_EQ(m.output().mode, ActuatorMode::JointPd);

@@ -115,6 +115,8 @@ class SolverDDP {
   // The local model of knot t where the backward pass reads it: Qxx (lower triangle) into
   // Vxx_[t], Qx into Vx_[t], and Qxu_[t], Quu_[t] (lower triangle), Qu_[t].
   void computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next);
+  // Vxx_f_[i] = Vxx·f̄ and the gap correction Vx += Vxx·f̄ of knot i (Vxx final).
+  void addGapTerm(std::size_t i);
   void evaluateDerivatives(bool first);
   void computeGaps();
   void increaseRegularization();
