@@ -233,6 +233,10 @@ gaits:
   body_height: 0.4503             # m, the standing pose's
   capture_gain: -1                # s; negative: sqrt(h/g)
   max_step: 0.3036                # m, longest step from under the hip
+  # No velocity trim: bison's estimated speed reads 20-25 % under the truth in the simulator
+  # (daemon/README.md, known limits), and the trim, which closes the loop on the estimate, made
+  # it trot 14-29 % too fast. Untrimmed it trots within 10 %.
+  velocity_trim_gain: 0
 
 estimator:
   contact_force_ratio: 0.48       # of m g / 4: a stance foot's confirmed load

@@ -233,6 +233,10 @@ gaits:
   body_height: 0.2800             # m, the standing pose's
   capture_gain: -1                # s; negative: sqrt(h/g)
   max_step: 0.1878                # m, longest step from under the hip
+  # The walk's top speed: lynx's tuned 0.6 s step period makes its walk cycle 1.2 s, and at the
+  # derived 0.45 x max_forward_speed (0.44 m/s) the stride outgrew the legs and it fell; 0.35
+  # walks within 3 % (tools/gait-table).
+  max_speed: { walk: 0.35 }
 
 estimator:
   contact_force_ratio: 0.48       # of m g / 4: a stance foot's confirmed load

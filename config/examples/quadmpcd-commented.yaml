@@ -124,6 +124,13 @@ gaits:
   body_height: 0.285          # m, base above the ground; default h
   capture_gain: -1            # foothold capture-point gain k, s; negative: sqrt(h/g)
   max_step: 0.2               # m, longest step from under the hip; default 0.7*h (0.199)
+  # Velocity trim: the MPC tracks the command plus the integral of the estimated speed's
+  # shortfall (gain 1/s), bounded to +-limit x |command|. 0 turns it off.
+  velocity_trim_gain: 1.0
+  velocity_trim_limit: 0.5
+  # Each gait's top forward speed, m/s; a gait left out runs to commands.max_forward_speed, the
+  # walk to 0.45 of it (its cycle is two steps long).
+  max_speed: { trot: 1.0, walk: 0.45, pace: 1.0, bound: 1.0, pronk: 1.0 }
 
 # The state estimator (daemon/README.md, "State estimator"). Every key is optional. Left out,
 # the noises scale with the leg length L (mean hip-to-foot distance in the standing pose, from

@@ -307,6 +307,17 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("body_height", g.body_height, c.commands.min_body_height, c.commands.max_body_height);
     s.number("capture_gain", g.capture_gain, -1.0, 1.0);
     s.number("max_step", g.max_step, 0.01, 0.5);
+    s.number("velocity_trim_gain", g.velocity_trim_gain, 0.0, 10.0);
+    s.number("velocity_trim_limit", g.velocity_trim_limit, 0.0, 1.0);
+    {
+      static const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
+      const double top = c.commands.max_forward_speed;
+      for (int i = 0; i < 6; ++i)
+        if (g.max_speed[i] < 0.0) g.max_speed[i] = (i == 2 ? 0.45 : 1.0) * top;
+      Section ms(s.child("max_speed"), "gaits.max_speed", file, errors);
+      for (int i = 1; i < 6; ++i) ms.number(names[i], g.max_speed[i], 0.0, top);
+      ms.rejectUnknown();
+    }
     s.rejectUnknown();
   }
   {

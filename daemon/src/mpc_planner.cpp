@@ -1,5 +1,6 @@
 #include "quadmpc/daemon/mpc_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -52,6 +53,11 @@ bool finite(const Policy& p) {
 }
 
 }  // namespace
+
+double horizonKnotDt(double solver_dt, int knots, double period_s) {
+  const double cover = knots > 0 ? period_s / knots : solver_dt;
+  return std::max(solver_dt, std::min(cover, kMaxKnotDt));
+}
 
 solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj) {
   const SolverConfig& s = config.solver;
@@ -114,12 +120,16 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
     : model_(std::move(model)),
       knots_(config.solver.knots),
       dt_(config.solver.dt),
+      knot_dt_(config.solver.dt),
       iterations_(config.solver.iterations),
       default_gait_(gaitFromString(config.gaits.gait).value_or(GaitType::Trot)),
       gaits_(gaitTable(config.gaits)),
       scheduler_(gaits_),
       limiter_(rateLimits(config)),
       footholds_(footholdConfig(config, *model_)),
+      max_speed_(config.gaits.max_speed),
+      trim_gain_(config.gaits.velocity_trim_gain),
+      trim_limit_(config.gaits.velocity_trim_limit),
       x0_(model_->nq + model_->nv) {
   if (knots_ < 1 || knots_ > kMaxKnots) {
     throw std::invalid_argument("solver.knots must be in [1, " + std::to_string(kMaxKnots) + "]");
@@ -145,6 +155,27 @@ void MpcPlanner::reset() {
   stuck_.reset();
   scheduler_ = GaitScheduler(gaits_);
   limiter_.reset();
+  trim_.setZero();
+}
+
+Eigen::Vector3d MpcPlanner::trimmedCommand(const Eigen::Vector3d& command, bool locomoting,
+                                           double elapsed) {
+  if (!locomoting || trim_gain_ <= 0.0) {
+    trim_.setZero();
+    return command;
+  }
+  // The estimated velocity in the heading frame (v's linear part is in the base frame).
+  const Eigen::Quaterniond orientation(x0_[6], x0_[3], x0_[4], x0_[5]);
+  const double yaw = dynamics::yawOf(orientation);
+  const Eigen::Vector3d world = orientation * x0_.segment<3>(kNq);
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d heading(c * world.x() + s * world.y(), -s * world.x() + c * world.y());
+  trim_ += trim_gain_ * elapsed * (command.head<2>() - heading);
+  // Bounded by the command's own size, so that a robot held in place cannot wind it up into a
+  // lunge, and a zero command has no trim at all.
+  const double bound = trim_limit_ * command.head<2>().norm();
+  for (int i = 0; i < 2; ++i) trim_[i] = std::clamp(trim_[i], -bound, bound);
+  return {command.x() + trim_.x(), command.y() + trim_.y(), command.z()};
 }
 
 GaitType MpcPlanner::wantedGait(const EstimateSnapshot& estimate,
@@ -184,12 +215,12 @@ void MpcPlanner::planFootholds(const Eigen::Vector3d& velocity_cmd,
     while (k1 < knots_ && !inContact(schedule_[k1], f)) ++k1;  // lands at k1
     int k2 = k1;
     while (k2 < knots_ && inContact(schedule_[k2], f)) ++k2;  // and lifts off again at k2
-    in.time_to_touchdown = k1 * dt_;
+    in.time_to_touchdown = k1 * knot_dt_;
     // The stance the horizon sees (the swing's length when it ends before the stance starts),
     // as the locomotion problem's own heuristic takes it for the later touchdowns: with the
     // gait's full stance time instead, the early plans of a foot's next step put it further
     // forward and the robot trots ~8 % faster than commanded (quadmpc-lockstep trot).
-    in.stance_duration = (k2 > k1 ? k2 - k1 : k1 - k0) * dt_;
+    in.stance_duration = (k2 > k1 ? k2 - k1 : k1 - k0) * knot_dt_;
     lc.next_foothold[f] = footholds_.foothold(f, in).head<2>();
     lc.next_foothold_given |= static_cast<solver::StanceMask>(1U << f);
   }
@@ -216,16 +247,34 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   applyCommandedTiming(gait, command.gait);
   scheduler_.request(gait);
   scheduler_.advance(elapsed);
-  scheduler_.contactSchedule(dt_, knots_, schedule_.data());
+  const GaitType executed = scheduler_.gait();
+  const double knot_dt = executed == GaitType::Stand
+                             ? dt_  // standing has no cycle to cover
+                             : horizonKnotDt(dt_, knots_, scheduler_.gaitTable(executed).period_s);
+  const bool respaced = knot_dt != knot_dt_;
+  if (respaced) {
+    // The warm start is re-sampled onto the new spacing by the shifter (it interpolates on time).
+    knot_dt_ = knot_dt;
+    problem_->setKnotDt(knot_dt_);
+  }
+  std::fill(shifted_.dts.begin(), shifted_.dts.end(), knot_dt_);
+  scheduler_.contactSchedule(knot_dt_, knots_, schedule_.data());
   for (int k = 0; k < knots_; ++k) stance_[k] = schedule_[k];
 
   // Velocity command: zero unless locomoting, limited in rate.
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   if (gait != GaitType::Stand) {
     const dds::Velocity v = command.velocity_at(t_ns);
-    target = {v.vx, v.vy, v.yaw_rate};
+    // The gait's own top speed (a walk's is below the trot's): the command filter only knows
+    // commands.max_forward_speed.
+    const double top = max_speed_[static_cast<int>(gait)];
+    target = {std::clamp(v.vx, -top, top), v.vy, v.yaw_rate};
   }
-  const Eigen::Vector3d& vcmd = limiter_.step(target, elapsed);
+  const Eigen::Vector3d& limited = limiter_.step(target, elapsed);
+
+  x0_.head(kNq) = estimate.q;
+  x0_.tail(kNv) = estimate.v;
+  const Eigen::Vector3d vcmd = trimmedCommand(limited, gait != GaitType::Stand, elapsed);
 
   solver::LocomotionCommand lc;
   lc.vx = vcmd.x();
@@ -234,8 +283,6 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   lc.body_height = command.gait.body_height;
   lc.step_height = command.gait.step_height;
 
-  x0_.head(kNq) = estimate.q;
-  x0_.tail(kNv) = estimate.v;
   planFootholds(vcmd, lc);
   problem_->update(x0_, std::span<const solver::StanceMask>(stance_.data(), knots_), lc);
 
@@ -243,7 +290,10 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   // Time is kept relative to the first plan so that doubles stay exact to the nanosecond.
   const double t = elapsed + previous_.t0;
   if (have_previous_) {
-    shifter_->shift(previous_, t, shifted_, problem_->problem().get());
+    // Re-spaced onto a longer horizon, the knots past the old one would roll the old plan's last
+    // torques through up to half a horizon of the new gait's contacts, which diverged (gaps of
+    // 1e118 at a q12 stand → walk); they hold the last state instead and FDDP closes the gaps.
+    shifter_->shift(previous_, t, shifted_, respaced ? nullptr : problem_->problem().get());
     solver::loadGuess(shifted_, *solver_);
     shifted_.t0 = t;
   } else {
@@ -253,7 +303,7 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   solver_->solveInPlace(iterations_);
 
   out.t0_ns = t_ns;
-  out.dt = dt_;
+  out.dt = knot_dt_;
   out.n = knots_;
   out.seq = ++stats_.seq;
   for (int k = 0; k < knots_; ++k) {
@@ -271,9 +321,11 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   stats_.cost = solver_->cost();
   stats_.gap_norm = solver_->gapNorm();
   stats_.iterations = solver_->iterations();
-  stats_.velocity_command = vcmd;
+  stats_.velocity_command = limited;
+  stats_.velocity_trim = trim_;
   stats_.gait = scheduler_.gait();
   if (publishable && !stuck_.drop(stats_.gap_norm)) {
+    std::fill(previous_.dts.begin(), previous_.dts.end(), knot_dt_);
     previous_.assign(*solver_, t);
     have_previous_ = true;
   } else if (publishable) {

@@ -167,6 +167,9 @@ TEST_F(MpcPlannerTest, CommandedStepPeriodAndDutyFactorChangeTheSchedule) {
 // foothold by √(h/g)·Δv for a velocity error Δv (the Raibert term follows the command), here
 // against two planners that differ only in the estimated velocity of their last plan.
 TEST_F(MpcPlannerTest, FootholdsFollowTheEstimatedVelocityWithTheCapturePointTerm) {
+  // Without the velocity trim, which would give the two planners different commands.
+  config_.gaits.velocity_trim_gain = 0.0;
+  planner_ = std::make_unique<MpcPlanner>(model_, config_);
   MpcPlanner other(model_, config_);
   Policy other_policy;
   for (int i = 0; i < 3; ++i) {
@@ -216,6 +219,69 @@ TEST_F(MpcPlannerTest, ReplanningIsWarmAndDoesNotAllocate) {
     EXPECT_TRUE(planner_->stats().warm);
   }
   EXPECT_EQ(allocations, 0u);
+}
+
+TEST_F(MpcPlannerTest, AWalkStretchesTheHorizonOverItsCycleWarmAndWithoutAllocating) {
+  ASSERT_TRUE(plan());
+  EXPECT_DOUBLE_EQ(planner_->dt(), config_.solver.dt);  // standing
+  locomote(0.2);
+  command_.gait.gait = dds::Gait::kWalk;
+  ASSERT_TRUE(plan());
+  // The walk's 1 s cycle (two 0.5 s steps) over 50 knots.
+  const double cycle = planner_->scheduler().gaitTable(GaitType::Walk).period_s;
+  EXPECT_DOUBLE_EQ(cycle, 2.0 * config_.gaits.step_period);
+  EXPECT_DOUBLE_EQ(planner_->dt(), cycle / config_.solver.knots);
+  EXPECT_DOUBLE_EQ(policy_->dt, planner_->dt());
+  EXPECT_TRUE(planner_->stats().warm);  // re-spaced, not restarted
+  std::uint64_t allocations = 0;
+  for (int i = 0; i < 20; ++i) {
+    test::AllocationScope scope;
+    ASSERT_TRUE(plan());
+    allocations += scope.allocations();
+    EXPECT_TRUE(planner_->stats().warm);
+  }
+  EXPECT_EQ(allocations, 0u);
+  // Back to the trot: its 0.5 s cycle fits the solver's own spacing again, once the walk's
+  // current cycle has ended.
+  command_.gait.gait = dds::Gait::kTrot;
+  for (int i = 0; i < 120; ++i) ASSERT_TRUE(plan());
+  EXPECT_EQ(planner_->scheduler().gait(), GaitType::Trot);
+  EXPECT_DOUBLE_EQ(planner_->dt(), config_.solver.dt);
+  EXPECT_TRUE(planner_->stats().warm);
+}
+
+TEST_F(MpcPlannerTest, TheVelocityTrimIntegratesTheShortfallUpToItsBound) {
+  ASSERT_TRUE(plan());
+  locomote(0.5);
+  // The estimate stays at 0.3 m/s while 0.5 is asked for: the trim grows by gain × 0.2 m/s per
+  // second once the rate limiter has reached the command, and stops at limit × 0.5 m/s.
+  for (int i = 0; i < 400; ++i) {
+    estimate_.v[0] = 0.3;
+    ASSERT_TRUE(plan());
+  }
+  const double bound = config_.gaits.velocity_trim_limit * 0.5;
+  EXPECT_GT(config_.gaits.velocity_trim_gain, 0.0);
+  EXPECT_NEAR(planner_->stats().velocity_trim.x(), bound, 1e-12);
+  EXPECT_NEAR(planner_->stats().velocity_trim.y(), 0.0, 1e-12);
+  EXPECT_NEAR(planner_->stats().velocity_command.x(), 0.5, 1e-12);  // the command itself
+  // At the commanded speed the trim holds where it is; standing clears it.
+  const double held = planner_->stats().velocity_trim.x();
+  estimate_.v[0] = 0.5;
+  ASSERT_TRUE(plan());
+  EXPECT_NEAR(planner_->stats().velocity_trim.x(), held, 1e-12);
+  command_.gait.mode = dds::Mode::kStand;
+  ASSERT_TRUE(plan());
+  EXPECT_EQ(planner_->stats().velocity_trim.x(), 0.0);
+}
+
+TEST_F(MpcPlannerTest, EachGaitIsHeldToItsOwnTopSpeed) {
+  ASSERT_TRUE(plan());
+  locomote(config_.commands.max_forward_speed);
+  command_.gait.gait = dds::Gait::kWalk;
+  for (int i = 0; i < 200; ++i) ASSERT_TRUE(plan());
+  const double walk_top = config_.gaits.max_speed[static_cast<int>(GaitType::Walk)];
+  EXPECT_NEAR(walk_top, 0.45 * config_.commands.max_forward_speed, 1e-12);  // derived
+  EXPECT_NEAR(planner_->stats().velocity_command.x(), walk_top, 1e-12);
 }
 
 TEST_F(MpcPlannerTest, ABrokenEstimateIsNeverPublishedAndTheNextPlanStartsCold) {
@@ -308,6 +374,20 @@ TEST_F(MpcPlannerTest, HorizonLongerThanAPolicyIsRefused) {
   DaemonConfig c = config_;
   c.solver.knots = kMaxKnots + 1;
   EXPECT_THROW(MpcPlanner(model_, c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadmpc::daemon
+
+namespace quadmpc::daemon {
+namespace {
+
+TEST(HorizonKnotDt, CoversTheGaitCycleBetweenTheSolverDtAndItsCeiling) {
+  EXPECT_DOUBLE_EQ(horizonKnotDt(0.01, 50, 0.5), 0.01);  // a 0.5 s trot fits 50 × 0.01 s
+  EXPECT_DOUBLE_EQ(horizonKnotDt(0.01, 50, 0.3), 0.01);  // never finer than solver.dt
+  EXPECT_DOUBLE_EQ(horizonKnotDt(0.01, 50, 1.0), 0.02);  // a 1 s walk: 50 × 0.02 s
+  EXPECT_DOUBLE_EQ(horizonKnotDt(0.01, 50, 3.0), kMaxKnotDt);
+  EXPECT_DOUBLE_EQ(horizonKnotDt(0.03, 50, 0.5), 0.03);  // a coarse solver.dt stays as it is
 }
 
 }  // namespace

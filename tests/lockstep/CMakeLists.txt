@@ -8,3 +8,7 @@ if(TARGET quadmpc_lockstep)
   quadmpc_add_gtest(lockstep_robots_test SOURCES robots_test.cpp
     LIBS quadmpc_lockstep quadmpc_daemon_app quadmpc_setup LABELS integration TIMEOUT 600)
 endif()
+if(TARGET quadmpc_lockstep)
+  quadmpc_add_gtest(lockstep_gaits_test SOURCES gaits_test.cpp
+    LIBS quadmpc_lockstep quadmpc_daemon_app LABELS integration TIMEOUT 300)
+endif()

@@ -49,7 +49,8 @@ RobotSize robotSize(const Options& options) {
   const daemon::DaemonConfig config =
       daemon::loadDaemonConfig(options.config, {}, options.settings);
   const dynamics::Model model = daemon::buildRobotModel(config);
-  return {dynamics::totalMass(model), config.robot.standing_height, model.gravity.norm()};
+  return {dynamics::totalMass(model), config.robot.standing_height, model.gravity.norm(),
+          config.gaits.max_speed};
 }
 
 Result run(const Options& options, const std::function<void(const Sample&)>& progress) {
@@ -295,6 +296,8 @@ Summary summarize(const Result& r) {
       out.mean_vx += s.velocity.x();
       out.mean_vy += s.velocity.y();
       out.mean_wz += s.yaw_rate;
+      out.mean_est_vx += s.estimate_velocity.x();
+      out.mean_z += s.position.z();
       ++n;
     }
     if (s.t >= t_stand) {  // false while t_stand is NaN
@@ -306,6 +309,8 @@ Summary summarize(const Result& r) {
     out.mean_vx /= n;
     out.mean_vy /= n;
     out.mean_wz /= n;
+    out.mean_est_vx /= n;
+    out.mean_z /= n;
   }
   const double contact_n = kContactForceRatio * r.mass * r.gravity / 4.0;
   out.foot_slip_mm = std::isnan(t_stand)
@@ -347,6 +352,8 @@ std::string toJson(const Summary& s) {
   field("mean_vx", jsonNumber(s.mean_vx));
   field("mean_vy", jsonNumber(s.mean_vy));
   field("mean_wz", jsonNumber(s.mean_wz));
+  field("mean_est_vx", jsonNumber(s.mean_est_vx));
+  field("mean_z", jsonNumber(s.mean_z));
   field("min_z", jsonNumber(s.min_z));
   field("max_tilt", jsonNumber(s.max_tilt));
   field("standing_height", jsonNumber(s.standing_height));

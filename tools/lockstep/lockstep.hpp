@@ -98,8 +98,10 @@ struct Result {
 // What a run did, as quadmpc-lockstep --summary-json writes it.
 struct Summary {
   double mean_vx = 0.0, mean_vy = 0.0, mean_wz = 0.0;  // second half, heading frame, truth
-  double min_z = 0.0, max_tilt = 0.0;    // truth, from the first tick in STAND (NaN: never)
-  double standing_height = 0.0;          // the config's
+  double mean_est_vx = 0.0;            // second half, the estimator's forward velocity (base frame)
+  double mean_z = 0.0;                 // second half, truth
+  double min_z = 0.0, max_tilt = 0.0;  // truth, from the first tick in STAND (NaN: never)
+  double standing_height = 0.0;        // the config's
   std::vector<std::string> transitions;  // "FROM -> TO (reason)"
   int failed_solves = 0;
   double foot_slip_mm = 0.0;  // mean tangential travel of a foot per stance (NaN: no stance)
@@ -121,15 +123,16 @@ double meanFootSlip(const std::vector<Sample>& samples, double contact_force_n, 
                     int* stances = nullptr);
 
 Summary summarize(const Result& result);
-// The summary as a JSON object: mean_vx, mean_vy, mean_wz, min_z, max_tilt, standing_height,
-// transitions, failed_solves, foot_slip_mm, stances (NaN written as null).
+// The summary as a JSON object: mean_vx, mean_vy, mean_wz, mean_est_vx, mean_z, min_z, max_tilt,
+// standing_height, transitions, failed_solves, foot_slip_mm, stances (NaN written as null).
 std::string toJson(const Summary& summary);
 
 // The size of the config's robot, for scenarios scaled to it.
 struct RobotSize {
-  double mass = 0.0;             // kg, the model's total mass
-  double standing_height = 0.0;  // m, the config's standing pose
-  double gravity = 9.81;         // m/s²
+  double mass = 0.0;                  // kg, the model's total mass
+  double standing_height = 0.0;       // m, the config's standing pose
+  double gravity = 9.81;              // m/s²
+  std::array<double, 6> max_speed{};  // m/s, each gait's top speed (gaits.max_speed)
 };
 RobotSize robotSize(const Options& options);
 

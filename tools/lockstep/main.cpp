@@ -3,9 +3,11 @@
 // and reproducing closed-loop behaviour without the timing of a real run.
 //
 //   quadmpc-lockstep [--config FILE] [--duration S] [--scenario stand|trot|turn|push]
-//                    [--vx V] [--yaw-rate W] [--push N] [--solve-every N] [--latency N]
+//                    [--gait trot|walk|pace|bound|pronk] [--vx V | --vx-fraction F]
+//                    [--vy V] [--yaw-rate W] [--push N] [--solve-every N] [--latency N]
 //                    [--set KEY=VALUE]... [--csv FILE] [--summary-json FILE]
 //
+// --vx-fraction F asks for F times the gait's top speed (gaits.max_speed).
 // Scaled to the config's robot: --vx defaults to 0.25·√(g·h) (h the standing height), the
 // push scenario's lateral push to 0.3·m·g for 0.1 s (m the model's total mass).
 #include <algorithm>
@@ -27,8 +29,9 @@ int main(int argc, char** argv) {
   quadmpc::lockstep::Options o;
   std::string scenario = "stand", csv;
   std::string summary_json;
-  std::optional<double> vx, push_force;
-  double yaw_rate = 0.5;
+  std::optional<double> vx, vx_fraction, push_force;
+  double yaw_rate = 0.5, vy = 0.0;
+  quadmpc::dds::Gait gait = quadmpc::dds::Gait::kTrot;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -46,7 +49,24 @@ int main(int argc, char** argv) {
       scenario = value();
     else if (a == "--vx")
       vx = std::stod(value());
-    else if (a == "--push")
+    else if (a == "--vx-fraction")
+      vx_fraction = std::stod(value());
+    else if (a == "--vy")
+      vy = std::stod(value());
+    else if (a == "--gait") {
+      const std::string name = value();
+      const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
+      int found = -1;
+      for (int g = 1; g < 6; ++g)
+        if (name == names[g]) found = g;
+      if (found < 0) {
+        std::fprintf(stderr,
+                     "quadmpc-lockstep: unknown gait '%s' (trot, walk, pace, bound, pronk)\n",
+                     name.c_str());
+        return 2;
+      }
+      gait = static_cast<quadmpc::dds::Gait>(found);
+    } else if (a == "--push")
       push_force = std::stod(value());
     else if (a == "--summary-json")
       summary_json = value();
@@ -78,7 +98,8 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
-          "stand|trot|turn|push] [--vx V] [--yaw-rate W] [--push N] [--solve-every N] "
+          "stand|trot|turn|push] [--gait G] [--vx V | --vx-fraction F] [--vy V] [--yaw-rate W] "
+          "[--push N] [--solve-every N] "
           "[--latency N] [--stall EVERY_S:STALL_S[:FROM_S]] [--set KEY=VALUE]... [--csv FILE] "
           "[--summary-json FILE] [--port P]\n"
           "  --vx defaults to 0.25*sqrt(g*h) (h: the config's standing height), --push (the\n"
@@ -98,10 +119,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "quadmpc-lockstep: %s\n", e.what());
     return 1;
   }
+  if (vx_fraction) vx = *vx_fraction * size.max_speed[static_cast<int>(gait)];
   if (!vx) vx = 0.25 * std::sqrt(size.gravity * size.standing_height);
   if (!push_force) push_force = 0.3 * size.mass * size.gravity;
-  std::printf("robot: %.3f kg, standing height %.4f m; vx %.3f m/s%s\n", size.mass,
-              size.standing_height, *vx,
+  std::printf("robot: %.3f kg, standing height %.4f m; vx %.3f m/s (top %.3f)%s\n", size.mass,
+              size.standing_height, *vx, size.max_speed[static_cast<int>(gait)],
               scenario == "push" ? (", push " + std::to_string(*push_force) + " N").c_str() : "");
   Event stand;
   stand.t = 0.05;
@@ -111,11 +133,13 @@ int main(int argc, char** argv) {
     Event go;
     go.t = 3.0;
     go.mode = quadmpc::dds::Mode::kLocomote;
-    go.gait = quadmpc::dds::Gait::kTrot;
+    go.gait = gait;
     if (scenario == "turn")
       go.velocity.yaw_rate = yaw_rate;
-    else
+    else {
       go.velocity.vx = *vx;
+      go.velocity.vy = vy;
+    }
     o.events.push_back(go);
   }
   if (scenario == "push") {

@@ -70,6 +70,7 @@ LocomotionProblem::LocomotionProblem(std::shared_ptr<const dynamics::Model> mode
     auto integrated = std::make_shared<IntegratedActionModelEuler>(knot, settings.dt);
     if (bounded) integrated->setControlBounds(-effort, effort);
     knots_.push_back(knot);
+    integrated_.push_back(integrated);
     terms_.push_back(terms);
     running.push_back(integrated);
   }
@@ -168,6 +169,12 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
         settings_.w_cone, false);
   }
   return costs;
+}
+
+void LocomotionProblem::setKnotDt(double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("LocomotionProblem: dt must be > 0");
+  settings_.dt = dt;
+  for (auto& knot : integrated_) knot->setDt(dt);
 }
 
 void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const StanceMask> stance,

@@ -102,6 +102,17 @@ struct GaitDefaults {
   // (negative: √(h/g) of the body height) and the longest step from under the hip.
   double capture_gain = -1.0;
   double max_step = kDerived;  // m; 0.7·h
+  // Velocity trim: the MPC tracks the command plus the integral of the estimated speed's
+  // shortfall, gain in 1/s, bounded to ±velocity_trim_limit of the command's magnitude. Each
+  // gait and robot otherwise leaves a steady offset of its own (q12 paced 0.19 m/s for 0.3).
+  // 0 turns it off.
+  double velocity_trim_gain = 1.0;
+  double velocity_trim_limit = 0.5;
+  // Each gait's top forward speed, m/s, indexed by GaitType (stand, trot, walk, pace, bound,
+  // pronk; stand's unused). kDerived: commands.max_forward_speed, the walk's 0.45 of it (its
+  // one-foot-at-a-time cycle is two steps long: at the trot's top speed its stride does not fit
+  // under the hip; q12 walked at 0.45 m/s and fell at 0.6).
+  std::array<double, 6> max_speed{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
 };
 
 // The estimator's contact check and noises (StateEstimatorConfig). kDerived noises scale with

@@ -4,7 +4,8 @@
 //
 //   1. the gait scheduler follows the estimate's clock and sets the contact schedule over the
 //      horizon (the commanded gait while the safety machine is in LOCOMOTE, else stand, with
-//      the command's step period and duty factor for the two-beat gaits);
+//      the command's step period and duty factor for the two-beat gaits); the knots are spaced
+//      so that the horizon covers the executed gait's whole cycle (horizonKnotDt);
 //   2. the foothold planner picks each foot's next touchdown (Raibert, capture point,
 //      centrifugal term) from the estimated velocity, and the locomotion problem's knots are
 //      updated in place (contacts, swing arcs to those footholds, references);
@@ -45,6 +46,7 @@ struct PlanStats {
   // Warm starts dropped because their gaps stayed open (kStuckGap for kStuckSolves solves).
   std::uint64_t cold_restarts = 0;
   Eigen::Vector3d velocity_command = Eigen::Vector3d::Zero();  // after the rate limiter
+  Eigen::Vector2d velocity_trim = Eigen::Vector2d::Zero();     // added to it (vx, vy)
   GaitType gait = GaitType::Stand;
 };
 
@@ -71,6 +73,13 @@ class StuckWarmStart {
  private:
   int run_ = 0;
 };
+
+// The knot spacing of the horizon for a gait cycle of `period_s`: the horizon (knots × dt) covers
+// at least one whole cycle, so that every foot's next stance and swing are in it (a q12 walk
+// planned over half its 1 s cycle went at 0.08 m/s for 0.3 commanded: the plan never saw a
+// foot's stance end). Never finer than solver.dt, never coarser than kMaxKnotDt.
+inline constexpr double kMaxKnotDt = 0.025;  // s; kd·dt stays ≤ 1.25 for the contact's Baumgarte kd
+double horizonKnotDt(double solver_dt, int knots, double period_s);
 
 // The locomotion settings the daemon's config describes (knots, dt, friction, weights).
 solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj);
@@ -99,16 +108,19 @@ class MpcPlanner {
   const solver::LocomotionProblem& problem() const { return *problem_; }
   const solver::SolverBoxFDDP& solver() const { return *solver_; }
   int knots() const { return knots_; }
-  double dt() const { return dt_; }
+  double dt() const { return knot_dt_; }  // the newest plan's knot spacing
 
  private:
   GaitType wantedGait(const EstimateSnapshot& estimate, const dds::CommandSnapshot& command) const;
   void applyCommandedTiming(GaitType gait, const dds::GaitParameters& params);
+  // The rate-limited command plus the velocity trim, which integrates the estimated shortfall.
+  Eigen::Vector3d trimmedCommand(const Eigen::Vector3d& command, bool locomoting, double elapsed);
   void planFootholds(const Eigen::Vector3d& velocity_cmd, solver::LocomotionCommand& lc) const;
 
   std::shared_ptr<const dynamics::Model> model_;
   int knots_;
-  double dt_;
+  double dt_;             // solver.dt: the finest knot spacing
+  double knot_dt_ = 0.0;  // the spacing in use (horizonKnotDt of the gait being executed)
   int iterations_;
   GaitType default_gait_;
   std::unique_ptr<solver::LocomotionProblem> problem_;
@@ -121,6 +133,9 @@ class MpcPlanner {
   GaitScheduler scheduler_;
   CommandRateLimiter limiter_;
   FootholdPlanner footholds_;
+  std::array<double, kNumGaitTypes> max_speed_;  // m/s, gaits.max_speed
+  double trim_gain_, trim_limit_;
+  Eigen::Vector2d trim_ = Eigen::Vector2d::Zero();  // heading-frame vx, vy added to the command
   std::int64_t last_t_ns_ = 0;
   std::array<ContactMask, kMaxKnots> schedule_{};
   std::array<solver::StanceMask, kMaxKnots> stance_{};

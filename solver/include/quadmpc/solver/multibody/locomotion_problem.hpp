@@ -80,6 +80,11 @@ class LocomotionProblem {
   void update(const Eigen::VectorXd& x0, std::span<const StanceMask> stance,
               const LocomotionCommand& command);
 
+  // Sets every running knot's duration (the horizon then spans knots × dt). The MPC stretches
+  // its horizon to cover a slow gait's whole cycle. Allocation-free; dt > 0.
+  void setKnotDt(double dt);
+  double knotDt() const { return settings_.dt; }
+
   const std::shared_ptr<ShootingProblem>& problem() const { return problem_; }
   const std::shared_ptr<StateMultibody>& state() const { return state_; }
   // The base height above the ground of x_nominal (the default body height).
@@ -108,6 +113,7 @@ class LocomotionProblem {
   double weight_ = 0.0;                          // m·g
   double nominal_body_height_ = 0.0;             // x_nominal's base above its feet's ground
   std::vector<std::shared_ptr<DifferentialActionModelContactFwdDynamics>> knots_;
+  std::vector<std::shared_ptr<IntegratedActionModelEuler>> integrated_;  // the running knots
   std::vector<KnotTerms> terms_;
   std::shared_ptr<DifferentialActionModelContactFwdDynamics> terminal_;
   KnotTerms terminal_terms_{};
