@@ -236,7 +236,7 @@ gaits:
   # The walk's top speed: lynx's tuned 0.6 s step period makes its walk cycle 1.2 s, and at the
   # derived 0.45 x max_forward_speed (0.44 m/s) the stride outgrew the legs and it fell; 0.35
   # walks within 3 % (tools/gait-table).
-  max_speed: { walk: 0.35 }
+  walk: { max_speed: 0.35 }
 
 estimator:
   contact_force_ratio: 0.48       # of m g / 4: a stance foot's confirmed load

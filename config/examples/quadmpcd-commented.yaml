@@ -118,7 +118,7 @@ commands:
 # h as above.
 gaits:
   default: trot               # stand, trot, walk, pace, bound, pronk
-  step_period: 0.5            # s, of trot/pace/bound/pronk (walk: twice it); default 3*sqrt(h/g) (0.51)
+  step_period: 0.5            # s, of trot/pace/bound (walk, pronk: their own, below); default 3*sqrt(h/g) (0.51)
   duty_factor: 0.6            # default 0.6
   step_height: 0.08           # m; default 0.28*h (0.080)
   body_height: 0.285          # m, base above the ground; default h
@@ -128,9 +128,15 @@ gaits:
   # shortfall (gain 1/s), bounded to +-limit x |command|. 0 turns it off.
   velocity_trim_gain: 1.0
   velocity_trim_limit: 0.5
-  # Each gait's top forward speed, m/s; a gait left out runs to commands.max_forward_speed, the
-  # walk to 0.45 of it (its cycle is two steps long).
-  max_speed: { trot: 1.0, walk: 0.45, pace: 1.0, bound: 1.0, pronk: 1.0 }
+  # Per gait: max_speed, its top forward speed (m/s; default commands.max_forward_speed, the
+  # walk's 0.45 of it: its cycle is two steps long). The walk and the pronk have their own cycle
+  # (period, s) and stance fraction (duty_factor); trot, pace and bound follow step_period and
+  # duty_factor above, which commands may change.
+  trot: { max_speed: 1.0 }
+  walk: { period: 1.0, duty_factor: 0.75, max_speed: 0.45 }  # default 2 x step_period, 0.75
+  pace: { max_speed: 1.0 }
+  bound: { max_speed: 1.0 }
+  pronk: { period: 0.4, duty_factor: 0.6, max_speed: 1.0 }  # default 0.8 x step_period, 0.6
 
 # The state estimator (daemon/README.md, "State estimator"). Every key is optional. Left out,
 # the noises scale with the leg length L (mean hip-to-foot distance in the standing pose, from

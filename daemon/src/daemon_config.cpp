@@ -310,13 +310,28 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("velocity_trim_gain", g.velocity_trim_gain, 0.0, 10.0);
     s.number("velocity_trim_limit", g.velocity_trim_limit, 0.0, 1.0);
     {
+      // Per gait: gaits.<name>: { max_speed, period, duty_factor } (the last two for the walk
+      // and the pronk; the two-beat gaits follow step_period and duty_factor).
       static const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
       const double top = c.commands.max_forward_speed;
-      for (int i = 0; i < 6; ++i)
+      for (int i = 1; i < 6; ++i) {
         if (g.max_speed[i] < 0.0) g.max_speed[i] = (i == 2 ? 0.45 : 1.0) * top;
-      Section ms(s.child("max_speed"), "gaits.max_speed", file, errors);
-      for (int i = 1; i < 6; ++i) ms.number(names[i], g.max_speed[i], 0.0, top);
-      ms.rejectUnknown();
+        const bool own_timing = i == 2 || i == 5;
+        if (own_timing && g.period[i] < 0.0) g.period[i] = (i == 2 ? 2.0 : 0.8) * g.step_period;
+        if (own_timing && g.duty[i] < 0.0) g.duty[i] = i == 2 ? 0.75 : 0.6;
+        Section gs(s.child(names[i]), std::string("gaits.") + names[i], file, errors);
+        gs.number("max_speed", g.max_speed[i], 0.0, top);
+        if (own_timing) {
+          gs.number("period", g.period[i], c.commands.min_step_period,
+                    2.0 * c.commands.max_step_period);
+          gs.number("duty_factor", g.duty[i], 0.05, 1.0);
+        } else if (gs.present() && (gs.child("period") || gs.child("duty_factor"))) {
+          gs.error(gs.key("period"),
+                   std::string(names[i]) +
+                       " follows gaits.step_period and gaits.duty_factor (and the commands)");
+        }
+        gs.rejectUnknown();
+      }
     }
     s.rejectUnknown();
   }
@@ -400,8 +415,10 @@ void applyBusOverrides(DaemonConfig& c, const std::vector<std::string>& override
   }
 }
 
-// "a.b.c=VALUE": walks the maps a, b (which must exist) and sets scalar c. The root is rebuilt
-// from text afterwards, so the node is edited in place.
+// "a.b.c=VALUE": walks the maps a, b and sets scalar c. The top-level section a must exist; a
+// missing map below it is made (gaits.pronk.period on a config without a gaits.pronk map): a
+// misspelt one is still an error, the section's unknown key. The root is rebuilt from text
+// afterwards, so the node is edited in place.
 void applySetting(YAML::Node& root, const std::string& setting, std::vector<std::string>& errors) {
   const auto eq = setting.find('=');
   if (eq == std::string::npos || eq == 0) {
@@ -419,6 +436,10 @@ void applySetting(YAML::Node& root, const std::string& setting, std::vector<std:
   YAML::Node node = root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node next = node[parts[i]];
+    if (!next && i > 0) {
+      node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = node[parts[i]];
+    }
     if (!next || !next.IsMap()) {
       errors.push_back(fmt::format("--set {}: no map '{}' in the config", setting, parts[i]));
       return;

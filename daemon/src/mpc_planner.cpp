@@ -28,18 +28,16 @@ std::array<Gait, kNumGaitTypes> gaitTable(const GaitDefaults& defaults) {
   std::array<Gait, kNumGaitTypes> table;
   for (int i = 0; i < kNumGaitTypes; ++i) {
     table[i] = defaultGait(static_cast<GaitType>(i));
-    // The config's period and duty factor apply to the two-beat gaits the robot uses; the walk
-    // keeps its own four-beat table (a 0.5 duty factor would leave it on two feet).
-    // The others keep their duty factors and scale their periods with the configured one: the
-    // walk's cycle is two steps (1 s at the 0.5 s step period of a 12 kg robot), the pronk's one.
+    // The two-beat gaits take the config's (and the commands') step period and duty factor;
+    // the walk and the pronk their own (gaits.walk, gaits.pronk: the walk's four beats would
+    // leave it on two feet at the trot's 0.5-0.6 duty factor).
     const auto type = static_cast<GaitType>(i);
     if (twoBeat(type)) {
       table[i].period_s = defaults.step_period;
       table[i].duty = defaults.duty_factor;
-    } else if (type == GaitType::Walk) {
-      table[i].period_s = 2.0 * defaults.step_period;
-    } else if (type == GaitType::Pronk) {
-      table[i].period_s = defaults.step_period;
+    } else if (type != GaitType::Stand) {
+      table[i].period_s = defaults.period[i];
+      table[i].duty = defaults.duty[i];
     }
   }
   return table;

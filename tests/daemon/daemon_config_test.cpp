@@ -236,6 +236,9 @@ TEST(DaemonConfig, SettingsReplaceOneValueAndAreValidatedLikeTheFile) {
   EXPECT_NE(bad("safety.motor_timeout_s=-1").find("safety.motor_timeout_s: -1 is outside"),
             std::string::npos);
   EXPECT_NE(bad("nosuch.key=1").find("--set nosuch.key=1: no map 'nosuch'"), std::string::npos);
+  // A map below a section is made when missing, and a misspelt one is the section's unknown key.
+  EXPECT_DOUBLE_EQ(loadDaemonConfig(path, {}, {"gaits.pronk.period=0.4"}).gaits.period[5], 0.4);
+  EXPECT_NE(bad("gaits.pronkk.period=0.4").find("gaits.pronkk: unknown key"), std::string::npos);
   EXPECT_NE(bad("safety.sitting_pose=1").find("is not a single value"), std::string::npos);
   EXPECT_NE(bad("safety").find("expected KEY=VALUE"), std::string::npos);
 }

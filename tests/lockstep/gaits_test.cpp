@@ -4,8 +4,8 @@
 // and the gaits switch into one another while moving.
 //
 // The cells left out fail today and are listed in daemon/README.md (gaits in closed loop):
-// q12's pronk at 30 %, pico's pace at its top speed, lynx's bound and pace at their top speed
-// (pace 10.4 % slow) and bison's bound at 60 %.
+// pico's pace at its top speed, lynx's bound and pace at their top speed (pace 10.4 % slow) and
+// bison's bound at 60 %.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -81,9 +81,8 @@ TEST_P(LockstepGaits, KeepsLocomotingWithinTenPercentOfTheCommand) {
   o.events.push_back(gaitCommand(3.0, c.gait, vx));
   const Result r = run(o);
   const Window w = window(r, 6.0, 12.0, SafetyState::Locomote);
-  std::printf("%s %s at %.3f m/s: %.3f (%+.1f %%), z %.3f..%.3f, tilt < %.3f\n",
-              c.robot.c_str(), gaitName(c.gait), vx, w.vx, 100.0 * (w.vx - vx) / vx, w.z_min,
-              w.z_max, w.tilt);
+  std::printf("%s %s at %.3f m/s: %.3f (%+.1f %%), z %.3f..%.3f, tilt < %.3f\n", c.robot.c_str(),
+              gaitName(c.gait), vx, w.vx, 100.0 * (w.vx - vx) / vx, w.z_min, w.z_max, w.tilt);
   EXPECT_TRUE(w.all_in_state) << transitions(r);
   EXPECT_EQ(r.failed_solves, 0);
   EXPECT_NEAR(w.vx, vx, 0.1 * vx);
@@ -97,8 +96,7 @@ std::vector<GaitCase> passingCells() {
     for (G gait : {G::kTrot, G::kWalk, G::kPace, G::kBound, G::kPronk}) {
       for (double f : {0.3, 0.6, 1.0}) {
         const std::string r = robot;
-        const bool known_failure = (r == "q12" && gait == G::kPronk && f == 0.3) ||
-                                   (r == "pico" && gait == G::kPace && f == 1.0) ||
+        const bool known_failure = (r == "pico" && gait == G::kPace && f == 1.0) ||
                                    (r == "lynx" && gait == G::kBound && f == 1.0) ||
                                    (r == "lynx" && gait == G::kPace && f == 1.0) ||
                                    (r == "bison" && gait == G::kBound && f == 0.6);
@@ -112,19 +110,19 @@ std::vector<GaitCase> passingCells() {
 INSTANTIATE_TEST_SUITE_P(EveryRobot, LockstepGaits, ::testing::ValuesIn(passingCells()), caseName);
 
 // Gait to gait while moving, at a speed every gait allows (60 % of the walk's top speed): trot →
-// walk → pace → bound → trot → stand, each held for 4 s. The scheduler switches at the cycle
-// boundary and the horizon re-spaces its knots for the walk's longer cycle; the warm start is
+// walk → pace → bound → pronk → trot → stand, each held for 4 s. The scheduler switches at the
+// cycle boundary and the horizon re-spaces its knots for the walk's longer cycle; the warm start is
 // carried across (a failed solve would show). Each gait's mean over the 2 s after its first 2 s
 // is within 25 % of the command (the velocity trim is still settling: bound came in 16-21 % slow
-// on lynx and bison). The pronk is left out: at this speed it fails on q12 on its own.
+// on lynx and bison).
 class LockstepGaitSwitch : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LockstepGaitSwitch, SwitchesBetweenEveryGaitWhileMovingWithoutFallingOrFailingASolve) {
   using G = dds::Gait;
-  Options o = standThen(GetParam(), 27.0);
+  Options o = standThen(GetParam(), 31.0);
   const daemon::DaemonConfig config = daemon::loadDaemonConfig(o.config);
   const double vx = 0.6 * config.gaits.max_speed[static_cast<int>(G::kWalk)];
-  const std::vector<G> sequence = {G::kTrot, G::kWalk, G::kPace, G::kBound, G::kTrot};
+  const std::vector<G> sequence = {G::kTrot, G::kWalk, G::kPace, G::kBound, G::kPronk, G::kTrot};
   double t = 3.0;
   for (G g : sequence) {
     o.events.push_back(gaitCommand(t, g, vx));
@@ -151,13 +149,66 @@ TEST_P(LockstepGaitSwitch, SwitchesBetweenEveryGaitWhileMovingWithoutFallingOrFa
     EXPECT_GT(held.z_min, 0.5 * config.robot.standing_height) << gaitName(sequence[i]);
   }
   EXPECT_EQ(r.failed_solves, 0);
-  const Window stood = window(r, t + 2.0, 27.0, SafetyState::Stand);
+  const Window stood = window(r, t + 2.0, 31.0, SafetyState::Stand);
   EXPECT_TRUE(stood.all_in_state) << transitions(r);
   EXPECT_LT(std::abs(stood.vx), 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRobot, LockstepGaitSwitch,
                          ::testing::Values("q12", "pico", "lynx", "bison"));
+
+// Pushes: half the robot's weight, sideways, for 0.1 s, standing and 3 s into each gait at 60 %
+// of its top speed; the robot keeps its state (STAND or LOCOMOTE) and its trunk above half the
+// standing height. tools/gait-table/push-table finds the largest push: 0.88-2 m·g on these four
+// robots (daemon/README.md).
+struct PushCase {
+  std::string robot;
+  dds::Gait gait;  // kStand: standing
+};
+
+void PrintTo(const PushCase& c, std::ostream* os) {
+  *os << c.robot << " " << gaitName(c.gait);
+}
+
+class LockstepPushes : public ::testing::TestWithParam<PushCase> {};
+
+TEST_P(LockstepPushes, RecoversFromHalfItsWeightSidewaysForATenthOfASecond) {
+  const PushCase& c = GetParam();
+  Options o = standThen(c.robot, 10.0);
+  const daemon::DaemonConfig config = daemon::loadDaemonConfig(o.config);
+  const bool standing = c.gait == dds::Gait::kStand;
+  const double vx = standing ? 0.0 : 0.6 * config.gaits.max_speed[static_cast<int>(c.gait)];
+  if (!standing) o.events.push_back(gaitCommand(3.0, c.gait, vx));
+  const RobotSize size = robotSize(o);
+  Event push;
+  push.t = 6.0;
+  push.kind = Event::Kind::Push;
+  push.force = {0.0, 0.5 * size.mass * size.gravity, 0.0};
+  push.duration = 0.1;
+  o.events.push_back(push);
+  const Result r = run(o);
+  const Window after = window(r, 5.0, 10.0, standing ? SafetyState::Stand : SafetyState::Locomote);
+  std::printf("%s %s, %.1f N push: trunk %.3f..%.3f m, tilt < %.3f\n", c.robot.c_str(),
+              gaitName(c.gait), push.force.y(), after.z_min, after.z_max, after.tilt);
+  EXPECT_TRUE(after.all_in_state) << transitions(r);
+  EXPECT_GT(after.z_min, 0.5 * config.robot.standing_height);
+  EXPECT_EQ(r.failed_solves, 0);
+}
+
+std::vector<PushCase> pushCases() {
+  using G = dds::Gait;
+  std::vector<PushCase> cases;
+  for (const char* robot : {"q12", "pico", "lynx", "bison"})
+    for (G gait : {G::kStand, G::kTrot, G::kWalk, G::kPace, G::kBound, G::kPronk})
+      cases.push_back({robot, gait});
+  return cases;
+}
+
+std::string pushName(const ::testing::TestParamInfo<PushCase>& param) {
+  return param.param.robot + "_" + gaitName(param.param.gait);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRobot, LockstepPushes, ::testing::ValuesIn(pushCases()), pushName);
 
 }  // namespace
 }  // namespace quadmpc::lockstep

@@ -4,10 +4,12 @@
 //
 //   quadmpc-lockstep [--config FILE] [--duration S] [--scenario stand|trot|turn|push]
 //                    [--gait trot|walk|pace|bound|pronk] [--vx V | --vx-fraction F]
-//                    [--vy V] [--yaw-rate W] [--push N] [--solve-every N] [--latency N]
+//                    [--vy V] [--yaw-rate W] [--push N] [--push-at T] [--push-dir lateral|forward]
+//                    [--solve-every N] [--latency N]
 //                    [--set KEY=VALUE]... [--csv FILE] [--summary-json FILE]
 //
-// --vx-fraction F asks for F times the gait's top speed (gaits.max_speed).
+// --vx-fraction F asks for F times the gait's top speed (gaits.max_speed). --gait stand with the
+// push scenario pushes the standing robot.
 // Scaled to the config's robot: --vx defaults to 0.25·√(g·h) (h the standing height), the
 // push scenario's lateral push to 0.3·m·g for 0.1 s (m the model's total mass).
 #include <algorithm>
@@ -30,7 +32,8 @@ int main(int argc, char** argv) {
   std::string scenario = "stand", csv;
   std::string summary_json;
   std::optional<double> vx, vx_fraction, push_force;
-  double yaw_rate = 0.5, vy = 0.0;
+  double yaw_rate = 0.5, vy = 0.0, push_at = 6.0;
+  std::string push_dir = "lateral";
   quadmpc::dds::Gait gait = quadmpc::dds::Gait::kTrot;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -51,18 +54,22 @@ int main(int argc, char** argv) {
       vx = std::stod(value());
     else if (a == "--vx-fraction")
       vx_fraction = std::stod(value());
+    else if (a == "--push-at")
+      push_at = std::stod(value());
+    else if (a == "--push-dir")
+      push_dir = value();
     else if (a == "--vy")
       vy = std::stod(value());
     else if (a == "--gait") {
       const std::string name = value();
       const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
       int found = -1;
-      for (int g = 1; g < 6; ++g)
+      for (int g = 0; g < 6; ++g)
         if (name == names[g]) found = g;
       if (found < 0) {
-        std::fprintf(stderr,
-                     "quadmpc-lockstep: unknown gait '%s' (trot, walk, pace, bound, pronk)\n",
-                     name.c_str());
+        std::fprintf(
+            stderr, "quadmpc-lockstep: unknown gait '%s' (stand, trot, walk, pace, bound, pronk)\n",
+            name.c_str());
         return 2;
       }
       gait = static_cast<quadmpc::dds::Gait>(found);
@@ -99,7 +106,7 @@ int main(int argc, char** argv) {
           stderr,
           "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
           "stand|trot|turn|push] [--gait G] [--vx V | --vx-fraction F] [--vy V] [--yaw-rate W] "
-          "[--push N] [--solve-every N] "
+          "[--push N] [--push-at T] [--push-dir lateral|forward] [--solve-every N] "
           "[--latency N] [--stall EVERY_S:STALL_S[:FROM_S]] [--set KEY=VALUE]... [--csv FILE] "
           "[--summary-json FILE] [--port P]\n"
           "  --vx defaults to 0.25*sqrt(g*h) (h: the config's standing height), --push (the\n"
@@ -129,7 +136,13 @@ int main(int argc, char** argv) {
   stand.t = 0.05;
   stand.mode = quadmpc::dds::Mode::kStand;
   o.events.push_back(stand);
-  if (scenario != "stand") {
+  if (push_dir != "lateral" && push_dir != "forward") {
+    std::fprintf(stderr, "quadmpc-lockstep: --push-dir is lateral or forward, not '%s'\n",
+                 push_dir.c_str());
+    return 2;
+  }
+  // --gait stand keeps the robot standing (the push scenario's stand-still push).
+  if (scenario != "stand" && gait != quadmpc::dds::Gait::kStand) {
     Event go;
     go.t = 3.0;
     go.mode = quadmpc::dds::Mode::kLocomote;
@@ -144,9 +157,11 @@ int main(int argc, char** argv) {
   }
   if (scenario == "push") {
     Event push;
-    push.t = 6.0;
+    push.t = push_at;
     push.kind = Event::Kind::Push;
-    push.force = {0.0, *push_force, 0.0};
+    // World frame: the robot starts facing +x, and a push scenario does not turn.
+    push.force = push_dir == "lateral" ? Eigen::Vector3d(0.0, *push_force, 0.0)
+                                       : Eigen::Vector3d(*push_force, 0.0, 0.0);
     push.duration = 0.1;
     o.events.push_back(push);
   }

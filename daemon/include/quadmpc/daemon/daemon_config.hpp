@@ -108,11 +108,20 @@ struct GaitDefaults {
   // 0 turns it off.
   double velocity_trim_gain = 1.0;
   double velocity_trim_limit = 0.5;
-  // Each gait's top forward speed, m/s, indexed by GaitType (stand, trot, walk, pace, bound,
-  // pronk; stand's unused). kDerived: commands.max_forward_speed, the walk's 0.45 of it (its
-  // one-foot-at-a-time cycle is two steps long: at the trot's top speed its stride does not fit
-  // under the hip; q12 walked at 0.45 m/s and fell at 0.6).
+  // Per gait (gaits.<name>: {...}), indexed by GaitType (stand, trot, walk, pace, bound, pronk;
+  // stand's unused):
+  //   max_speed    top forward speed, m/s. kDerived: commands.max_forward_speed, the walk's 0.45
+  //                of it (its cycle is two steps long: at the trot's top speed its stride does
+  //                not fit under the hip; q12 walked at 0.45 m/s and fell at 0.6);
+  //   period, duty_factor  the cycle, s, and the stance fraction of the walk and the pronk. The
+  //                two-beat gaits (trot, pace, bound) follow step_period and duty_factor above,
+  //                which the commands may change. kDerived: the walk 2 x step_period and 0.75,
+  //                the pronk 0.8 x step_period and 0.6: its flight is then 0.32 x step_period
+  //                (0.16 s on q12); with 0.5 and 0.5 it flew 0.25 s, the trunk bounced between
+  //                0.13 and 0.36 m and q12 fell at 0.3 m/s.
   std::array<double, 6> max_speed{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
+  std::array<double, 6> period{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
+  std::array<double, 6> duty{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
 };
 
 // The estimator's contact check and noises (StateEstimatorConfig). kDerived noises scale with

@@ -28,8 +28,8 @@ struct Gait {
   double swingDuration() const { return (1.0 - duty) * period_s; }
 };
 
-// The default table, for a 0.5 s step period (the daemon rescales the periods to the config's
-// gaits.step_period, MpcPlanner's gait table):
+// The default table, for a 0.5 s step period (the daemon sets the periods and duty factors from
+// the config's gaits: section, MpcPlanner's gait table; its pronk flies shorter):
 //   stand  duty 1                                   always four feet
 //   trot   0.5 s, duty 0.5, FL RR at 0, FR RL at 0.5  diagonal pairs
 //   walk   1.0 s, duty 0.75, FL 0, RR 0.25, FR 0.5, RL 0.75  one foot at a time
