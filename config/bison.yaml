@@ -229,7 +229,7 @@ gaits:
   default: trot
   step_period: 0.45                # s, one full cycle; TUNED (quadmpc-setup wrote 0.616): config/robots/bison/README.md
   duty_factor: 0.6
-  step_height: 0.1214             # m
+  step_height: 0.1669             # m
   body_height: 0.4503             # m, the standing pose's
   capture_gain: -1                # s; negative: sqrt(h/g)
   max_step: 0.3036                # m, longest step from under the hip

@@ -229,7 +229,7 @@ gaits:
   default: trot
   step_period: 0.6                # s, one full cycle; TUNED (quadmpc-setup wrote 0.4845): config/robots/lynx/README.md
   duty_factor: 0.6
-  step_height: 0.07512            # m
+  step_height: 0.1033             # m
   body_height: 0.2800             # m, the standing pose's
   capture_gain: -1                # s; negative: sqrt(h/g)
   max_step: 0.1878                # m, longest step from under the hip

@@ -247,7 +247,7 @@ gaits:
   default: trot
   step_period: 0.5                # s, one full cycle; TUNED (quadmpc-setup wrote 0.4364): config/robots/pico/README.md
   duty_factor: 0.6
-  step_height: 0.06095            # m
+  step_height: 0.08381            # m
   body_height: 0.2262             # m, the standing pose's
   capture_gain: -1                # s; negative: sqrt(h/g)
   max_step: 0.1524                # m, longest step from under the hip

@@ -234,7 +234,7 @@ gaits:
   default: trot               # stand, trot, walk, pace, bound, pronk
   step_period: 0.5            # s, one full cycle
   duty_factor: 0.6
-  step_height: 0.08           # m
+  step_height: 0.11           # m (0.385 h): blind steps need the lift (0.08 stubbed the feet on a 5.7 cm step)
   body_height: 0.285          # m, base above the ground (the standing pose's 0.2848)
   capture_gain: -1            # foothold capture-point gain k, s; negative: sqrt(h/g)
   max_step: 0.2               # m, longest step from under the hip

@@ -120,7 +120,7 @@ gaits:
   default: trot               # stand, trot, walk, pace, bound, pronk
   step_period: 0.5            # s, of trot/pace/bound (walk, pronk: their own, below); default 3*sqrt(h/g) (0.51)
   duty_factor: 0.6            # default 0.6
-  step_height: 0.08           # m; default 0.28*h (0.080)
+  step_height: 0.11           # m; default 0.385*h (0.110): lifts over blind steps of 0.2 leg lengths
   body_height: 0.285          # m, base above the ground; default h
   capture_gain: -1            # foothold capture-point gain k, s; negative: sqrt(h/g)
   max_step: 0.2               # m, longest step from under the hip; default 0.7*h (0.199)
@@ -135,7 +135,7 @@ gaits:
   trot: { max_speed: 1.0 }
   walk: { period: 1.0, duty_factor: 0.75, max_speed: 0.45 }  # default 2 x step_period, 0.75
   pace: { max_speed: 1.0 }
-  bound: { max_speed: 1.0 }
+  bound: { max_speed: 1.0, step_height_scale: 0.73 }  # x step_height; default 1, the bound's 0.73
   pronk: { period: 0.4, duty_factor: 0.6, max_speed: 1.0 }  # default 0.8 x step_period, 0.6
 
 # The state estimator (daemon/README.md, "State estimator"). Every key is optional. Left out,

@@ -310,8 +310,9 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("velocity_trim_gain", g.velocity_trim_gain, 0.0, 10.0);
     s.number("velocity_trim_limit", g.velocity_trim_limit, 0.0, 1.0);
     {
-      // Per gait: gaits.<name>: { max_speed, period, duty_factor } (the last two for the walk
-      // and the pronk; the two-beat gaits follow step_period and duty_factor).
+      // Per gait: gaits.<name>: { max_speed, step_height_scale, period, duty_factor } (the
+      // last two for the walk and the pronk; the two-beat gaits follow step_period and
+      // duty_factor).
       static const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
       const double top = c.commands.max_forward_speed;
       for (int i = 1; i < 6; ++i) {
@@ -321,6 +322,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
         if (own_timing && g.duty[i] < 0.0) g.duty[i] = i == 2 ? 0.75 : 0.6;
         Section gs(s.child(names[i]), std::string("gaits.") + names[i], file, errors);
         gs.number("max_speed", g.max_speed[i], 0.0, top);
+        gs.number("step_height_scale", g.step_height_scale[i], 0.0, 3.0);
         if (own_timing) {
           gs.number("period", g.period[i], c.commands.min_step_period,
                     2.0 * c.commands.max_step_period);
@@ -730,7 +732,7 @@ dds::CommandLimits commandLimitsFor(double h, double g) {
 GaitDefaults gaitDefaultsFor(double h, double g) {
   GaitDefaults d;
   d.step_period = 3.0 * std::sqrt(h / g);
-  d.step_height = 0.28 * h;
+  d.step_height = 0.385 * h;  // blind steps of 0.2 leg lengths need the lift (0.28 h stubbed)
   d.body_height = h;
   d.max_step = 0.7 * h;
   return d;

@@ -126,6 +126,7 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
       limiter_(rateLimits(config)),
       footholds_(footholdConfig(config, *model_)),
       max_speed_(config.gaits.max_speed),
+      step_height_scale_(config.gaits.step_height_scale),
       trim_gain_(config.gaits.velocity_trim_gain),
       trim_limit_(config.gaits.velocity_trim_limit),
       x0_(model_->nq + model_->nv) {
@@ -151,6 +152,7 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
 void MpcPlanner::reset() {
   have_previous_ = false;
   stuck_.reset();
+  problem_->resetGround();
   scheduler_ = GaitScheduler(gaits_);
   limiter_.reset();
   trim_.setZero();
@@ -279,7 +281,8 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   lc.vy = vcmd.y();
   lc.yaw_rate = vcmd.z();
   lc.body_height = command.gait.body_height;
-  lc.step_height = command.gait.step_height;
+  lc.step_height =
+      command.gait.step_height * step_height_scale_[static_cast<int>(scheduler_.gait())];
 
   planFootholds(vcmd, lc);
   problem_->update(x0_, std::span<const solver::StanceMask>(stance_.data(), knots_), lc);

@@ -272,12 +272,12 @@ TEST(DaemonConfig, SizeDependentDefaultsScaleWithTheStandingHeight) {
       edit(shippedText(), "base_position: [0.0, 0.0, 0.2848]", "base_position: [0.0, 0.0, 0.5]");
   text = cut(text, "commands:\n", "# Gait defaults");
   for (const char* key :
-       {"  step_period: 0.5", "  step_height: 0.08", "  body_height: 0.285", "  max_step: 0.2 "})
+       {"  step_period: 0.5", "  step_height: 0.11", "  body_height: 0.285", "  max_step: 0.2 "})
     text = edit(text, key, "");
   const auto c = loadDaemonConfig(writeConfig("scaled", text));
   const double h = 0.5, g = 9.81;
   EXPECT_DOUBLE_EQ(c.gaits.body_height, h);
-  EXPECT_DOUBLE_EQ(c.gaits.step_height, 0.28 * h);
+  EXPECT_DOUBLE_EQ(c.gaits.step_height, 0.385 * h);
   EXPECT_DOUBLE_EQ(c.gaits.max_step, 0.7 * h);
   EXPECT_DOUBLE_EQ(c.gaits.step_period, 3.0 * std::sqrt(h / g));
   EXPECT_DOUBLE_EQ(c.commands.max_forward_speed, 0.6 * std::sqrt(g * h));
@@ -289,7 +289,7 @@ TEST(DaemonConfig, SizeDependentDefaultsScaleWithTheStandingHeight) {
   const auto q12 = commandLimitsFor(0.2848);
   EXPECT_NEAR(q12.max_forward_speed, 1.0, 0.01);
   EXPECT_NEAR(q12.max_body_height, 0.40, 0.01);
-  EXPECT_NEAR(gaitDefaultsFor(0.2848).step_height, 0.08, 0.001);
+  EXPECT_NEAR(gaitDefaultsFor(0.2848).step_height, 0.11, 0.001);
   EXPECT_NEAR(gaitDefaultsFor(0.2848).max_step, 0.2, 0.001);
 }
 

@@ -12,3 +12,7 @@ if(TARGET quadmpc_lockstep)
   quadmpc_add_gtest(lockstep_gaits_test SOURCES gaits_test.cpp
     LIBS quadmpc_lockstep quadmpc_daemon_app LABELS integration TIMEOUT 300)
 endif()
+if(TARGET quadmpc_lockstep)
+  quadmpc_add_gtest(lockstep_terrain_test SOURCES terrain_test.cpp
+    LIBS quadmpc_lockstep quadmpc_daemon_app LABELS integration TIMEOUT 300)
+endif()

@@ -64,9 +64,11 @@ TEST(SolverMultibodyLocomotion, TrotConvergesAndFeetFollowTheSchedule) {
   loco.standingGuess(x0, xs, us);
   SolverFDDP solver(loco.problem());
   solver.th_stop = 1e-5;
-  const bool converged = solver.solve(xs, us, 20);
+  // 25: the swing's minimum-jerk horizontal travel (lift first, then across) took this cold
+  // start from 20 iterations to 22.
+  const bool converged = solver.solve(xs, us, 25);
   EXPECT_TRUE(converged) << "iterations " << solver.iterations() << " stop " << solver.stop();
-  EXPECT_LE(solver.iterations(), 20);
+  EXPECT_LE(solver.iterations(), 25);
   std::printf("trot: %d FDDP iterations, stop %.3g, cost %.6g\n", solver.iterations(),
               solver.stop(), solver.cost());
   EXPECT_LT(solver.gapNorm(), 1e-8);
@@ -161,6 +163,49 @@ TEST(SolverMultibodyLocomotion, TheDefaultBodyHeightIsTheNominalStatesHeight) {
   explicit_height.body_height += 0.05;
   loco.update(x0, stand, explicit_height);
   EXPECT_GT(loco.problem()->calc(xs, us), cost_implicit);
+}
+
+// Blind terrain: the problem remembers where each foot last stood, fits the plane through
+// those four points, and lands each swing at its foot's last height, lowered (never raised) by
+// the plane's fall from there. The robot is tilted nose up, then nose down, so that its four
+// feet lie on a known inclined plane.
+TEST(SolverMultibodyLocomotion, FootholdsFollowTheGroundPlaneThroughTheFeetDownhillOnly) {
+  auto model = q12Model();
+  const Eigen::VectorXd x_stand = q12StandingState(*model);
+  for (const double pitch : {-0.15, 0.15}) {  // about y: negative lifts the front feet
+    LocomotionProblem loco(model, x_stand, q12Settings(40));
+    Eigen::VectorXd x = x_stand;
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
+    x.segment<4>(3) = q.coeffs();
+    const auto feet = feetAt(*model, x, loco);
+    LocomotionCommand cmd;
+    cmd.vx = 0.3;
+    cmd.step_height = 0.05;
+    const std::vector<StanceMask> standing(40, kAll);
+    loco.update(x, standing, cmd);
+    // The plane through the four (coplanar) feet: z = a + b·x + c·y with b = −tan(pitch) for a
+    // rotation of the whole robot about y through the base origin.
+    const Eigen::Vector3d& plane = loco.groundPlane();
+    for (const auto& p : feet)
+      EXPECT_NEAR(plane[0] + plane[1] * p.x() + plane[2] * p.y(), p.z(), 1e-9);
+    EXPECT_NEAR(plane[1], -std::tan(pitch), 1e-9);
+    EXPECT_NEAR(plane[2], 0.0, 1e-9);
+    // The front-left foot now swings for knots [0, 20) and lands ahead of where it stood.
+    std::vector<StanceMask> swing(40, kAll);
+    for (int k = 0; k < 20; ++k) swing[k] = kAll & ~StanceMask{1};
+    loco.update(x, swing, cmd);
+    const Eigen::Vector3d target = loco.swingTarget(19, 0);
+    ASSERT_GT(target.x(), feet[0].x() + 0.02);  // ahead
+    const double fall =
+        plane[1] * (target.x() - feet[0].x()) + plane[2] * (target.y() - feet[0].y());
+    const double expected = feet[0].z() + std::min(0.0, fall);
+    EXPECT_NEAR(target.z(), expected, 1e-9) << "pitch " << pitch;
+    if (pitch < 0.0) {
+      EXPECT_NEAR(target.z(), feet[0].z(), 1e-9);  // uphill: its own height
+    } else {
+      EXPECT_LT(target.z(), feet[0].z() - 0.005);  // downhill: lowered
+    }
+  }
 }
 
 }  // namespace

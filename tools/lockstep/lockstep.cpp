@@ -11,6 +11,7 @@
 #include "quadmpc/daemon/mpc_planner.hpp"
 #include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
+#include "quadmpc/sim/mujoco/terrain.hpp"
 #include "quadmpc/sim/sim_config.hpp"
 #include "quadmpc/sim/simulation.hpp"
 
@@ -66,6 +67,8 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   }
   sim::SimConfig sim_config = sim::load_sim_config(options.config);
   sim::apply_bus_overrides(sim_config, buses);
+  if (!options.terrain.empty()) sim_config.simulator.terrain = options.terrain;
+  const sim::Terrain terrain = sim::makeTerrain(sim_config.simulator.terrain);
   const daemon::DaemonConfig config =
       daemon::loadDaemonConfig(options.config, buses, options.settings);
   const auto model = std::make_shared<const dynamics::Model>(daemon::buildRobotModel(config));
@@ -208,6 +211,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     s.state = static_cast<int>(loop.state());
     s.contacts = loop.core().lastEvaluation().contacts;
     s.position = truth.position;
+    s.ground_z = sim::terrainHeight(terrain, truth.position.x(), truth.position.y());
     s.yaw = dynamics::yawOf(truth.orientation);
     const Eigen::Matrix3d heading =
         Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -301,7 +305,8 @@ Summary summarize(const Result& r) {
       ++n;
     }
     if (s.t >= t_stand) {  // false while t_stand is NaN
-      out.min_z = std::isnan(out.min_z) ? s.position.z() : std::min(out.min_z, s.position.z());
+      const double above = s.position.z() - s.ground_z;
+      out.min_z = std::isnan(out.min_z) ? above : std::min(out.min_z, above);
       out.max_tilt = std::isnan(out.max_tilt) ? s.tilt : std::max(out.max_tilt, s.tilt);
     }
   }
@@ -312,6 +317,8 @@ Summary summarize(const Result& r) {
     out.mean_est_vx /= n;
     out.mean_z /= n;
   }
+  if (!r.samples.empty())
+    out.distance_x = r.samples.back().position.x() - r.samples.front().position.x();
   const double contact_n = kContactForceRatio * r.mass * r.gravity / 4.0;
   out.foot_slip_mm = std::isnan(t_stand)
                          ? std::nan("")
@@ -355,6 +362,7 @@ std::string toJson(const Summary& s) {
   field("mean_est_vx", jsonNumber(s.mean_est_vx));
   field("mean_z", jsonNumber(s.mean_z));
   field("min_z", jsonNumber(s.min_z));
+  field("distance_x", jsonNumber(s.distance_x));
   field("max_tilt", jsonNumber(s.max_tilt));
   field("standing_height", jsonNumber(s.standing_height));
   std::string list = "[";

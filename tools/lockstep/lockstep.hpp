@@ -45,6 +45,8 @@ struct Options {
   int solve_latency = 4;  // control ticks from estimate to published policy
   int udp_port_base = 47101;
   std::vector<Event> events;
+  // The simulator's terrain (sim/mujoco/terrain.hpp); empty: the config's simulator.terrain.
+  std::string terrain;
   int progress_every = 500;  // ticks between progress() calls
   // Blackouts of the daemon's CPU, as this project's VM host causes them (20–130 ms about
   // twice a second, daemon/README.md): every stall_every_s, for stall_s, neither the control loop
@@ -62,7 +64,8 @@ struct Sample {
   double t = 0.0;
   int state = 0;  // SafetyState
   int contacts = 0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();           // ground truth, world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // ground truth, world
+  double ground_z = 0.0;  // the terrain's surface height under the base (truth), m
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();           // ground truth, heading frame
   double yaw = 0.0, yaw_rate = 0.0;                             // ground truth
   double tilt = 0.0;                                            // base z vs world z, rad
@@ -98,10 +101,12 @@ struct Result {
 // What a run did, as quadmpc-lockstep --summary-json writes it.
 struct Summary {
   double mean_vx = 0.0, mean_vy = 0.0, mean_wz = 0.0;  // second half, heading frame, truth
-  double mean_est_vx = 0.0;            // second half, the estimator's forward velocity (base frame)
-  double mean_z = 0.0;                 // second half, truth
-  double min_z = 0.0, max_tilt = 0.0;  // truth, from the first tick in STAND (NaN: never)
-  double standing_height = 0.0;        // the config's
+  double mean_est_vx = 0.0;  // second half, the estimator's forward velocity (base frame)
+  double mean_z = 0.0;       // second half, truth
+  // Truth, from the first tick in STAND (NaN: never); min_z above the terrain under the base.
+  double min_z = 0.0, max_tilt = 0.0;
+  double distance_x = 0.0;       // m, forward (world x) from the first sample to the last, truth
+  double standing_height = 0.0;  // the config's
   std::vector<std::string> transitions;  // "FROM -> TO (reason)"
   int failed_solves = 0;
   double foot_slip_mm = 0.0;  // mean tangential travel of a foot per stance (NaN: no stance)
@@ -123,8 +128,9 @@ double meanFootSlip(const std::vector<Sample>& samples, double contact_force_n, 
                     int* stances = nullptr);
 
 Summary summarize(const Result& result);
-// The summary as a JSON object: mean_vx, mean_vy, mean_wz, mean_est_vx, mean_z, min_z, max_tilt,
-// standing_height, transitions, failed_solves, foot_slip_mm, stances (NaN written as null).
+// The summary as a JSON object: mean_vx, mean_vy, mean_wz, mean_est_vx, mean_z, min_z, distance_x,
+// max_tilt, standing_height, transitions, failed_solves, foot_slip_mm, stances (NaN written as
+// null).
 std::string toJson(const Summary& summary);
 
 // The size of the config's robot, for scenarios scaled to it.

@@ -5,9 +5,11 @@
 //   quadmpc-lockstep [--config FILE] [--duration S] [--scenario stand|trot|turn|push]
 //                    [--gait trot|walk|pace|bound|pronk] [--vx V | --vx-fraction F]
 //                    [--vy V] [--yaw-rate W] [--push N] [--push-at T] [--push-dir lateral|forward]
-//                    [--solve-every N] [--latency N]
+//                    [--terrain SPEC] [--solve-every N] [--latency N]
 //                    [--set KEY=VALUE]... [--csv FILE] [--summary-json FILE]
 //
+// --terrain SPEC: the simulator's ground (flat, step:height=H, slope:angle=DEG,
+// stairs:rise=R,run=D, rough:amplitude=A; tools/sim/mujoco/include/quadmpc/sim/mujoco/terrain.hpp).
 // --vx-fraction F asks for F times the gait's top speed (gaits.max_speed). --gait stand with the
 // push scenario pushes the standing robot.
 // Scaled to the config's robot: --vx defaults to 0.25·√(g·h) (h the standing height), the
@@ -54,6 +56,8 @@ int main(int argc, char** argv) {
       vx = std::stod(value());
     else if (a == "--vx-fraction")
       vx_fraction = std::stod(value());
+    else if (a == "--terrain")
+      o.terrain = value();
     else if (a == "--push-at")
       push_at = std::stod(value());
     else if (a == "--push-dir")
@@ -106,7 +110,8 @@ int main(int argc, char** argv) {
           stderr,
           "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
           "stand|trot|turn|push] [--gait G] [--vx V | --vx-fraction F] [--vy V] [--yaw-rate W] "
-          "[--push N] [--push-at T] [--push-dir lateral|forward] [--solve-every N] "
+          "[--push N] [--push-at T] [--push-dir lateral|forward] [--terrain SPEC] "
+          "[--solve-every N] "
           "[--latency N] [--stall EVERY_S:STALL_S[:FROM_S]] [--set KEY=VALUE]... [--csv FILE] "
           "[--summary-json FILE] [--port P]\n"
           "  --vx defaults to 0.25*sqrt(g*h) (h: the config's standing height), --push (the\n"
@@ -206,6 +211,8 @@ int main(int argc, char** argv) {
       std::printf(
           "second half: mean vx %.3f vy %.3f wz %.3f z %.4f (min %.4f max %.4f) max tilt %.3f\n",
           sum[0], sum[1], sum[2], sum[3], zmin, zmax, tilt);
+      std::printf("distance made good: %.3f m forward\n",
+                  r.samples.back().position.x() - r.samples.front().position.x());
     }
   }
   if (!summary_json.empty()) {

@@ -276,7 +276,7 @@ ConfigText writeConfig(const dynamics::Model& model, const QuadrupedLayout& layo
   y.key(2, "step_period", num(step_period),
         "s, one full cycle: the reference's; tune it if the trot's speed is off");
   y.key(2, "duty_factor", "0.6");
-  y.key(2, "step_height", num(0.08 * L), "m");
+  y.key(2, "step_height", num(0.11 * L), "m: lifts over blind steps of 0.2 leg lengths");
   y.key(2, "body_height", fmt::format("{:.4f}", h), "m, the standing pose's");
   y.key(2, "capture_gain", "-1", "s; negative: sqrt(h/g)");
   y.key(2, "max_step", num(0.2 * L), "m, longest step from under the hip");

@@ -171,6 +171,36 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
   return costs;
 }
 
+void LocomotionProblem::fitGroundPlane() {
+  // Least squares z = a + b·x + c·y through the four last stance points; a flat plane at their
+  // mean height when they are (nearly) collinear, as when only one pair has stood yet.
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double mean = 0.0;
+  for (const Vector3& p : last_stance_) {
+    const Eigen::Vector3d row(1.0, p.x(), p.y());
+    A.noalias() += row * row.transpose();
+    rhs += row * p.z();
+    mean += 0.25 * p.z();
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  const double spread = A.trace();
+  if (ldlt.info() == Eigen::Success && std::abs(ldlt.vectorD().minCoeff()) > 1e-6 * spread) {
+    ground_plane_ = ldlt.solve(rhs);
+  } else {
+    ground_plane_ << mean, 0.0, 0.0;
+  }
+}
+
+double LocomotionProblem::footholdHeight(int foot, const Eigen::Vector2d& xy) const {
+  const auto plane = [&](double x, double y) {
+    return ground_plane_[0] + ground_plane_[1] * x + ground_plane_[2] * y;
+  };
+  const Vector3& last = last_stance_[foot];
+  const double fall = plane(xy.x(), xy.y()) - plane(last.x(), last.y());
+  return last.z() + std::min(0.0, fall);
+}
+
 void LocomotionProblem::setKnotDt(double dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("LocomotionProblem: dt must be > 0");
   settings_.dt = dt;
@@ -198,8 +228,18 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
       ++grounded;
     }
   }
-  // `ground` is the height of a standing foot's frame; the terrain lies foot_radius below.
-  ground = grounded > 0 ? ground / grounded : settings_.foot_radius;
+  // Each foot's last stance position, and the plane through the four.
+  for (int f = 0; f < 4; ++f)
+    if (!have_last_stance_ || inStance(stance[0], f)) last_stance_[f] = start[f];
+  have_last_stance_ = true;
+  fitGroundPlane();
+  // `ground` is the height of a standing foot's frame; the terrain lies foot_radius below. With
+  // no foot down (a flight phase) the feet's last stance heights stand in.
+  if (grounded == 0) {
+    for (int f = 0; f < 4; ++f) ground += last_stance_[f].z();
+    grounded = 4;
+  }
+  ground /= grounded;
 
   // The commanded base path: heading-frame velocity integrated from x0 (knot k at time k·dt).
   const double dt = settings_.dt;
@@ -235,15 +275,21 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
       const Eigen::Vector2d hip =
           base_xy(k1) + rotate(yaw, foot_offsets_[f].x(), foot_offsets_[f].y());
       const Eigen::Vector2d shift = rotate(yaw, cmd.vx, cmd.vy) * (0.5 * stance_time);
-      Vector3 to(hip.x() + shift.x(), hip.y() + shift.y(), ground);
+      Vector3 to(hip.x() + shift.x(), hip.y() + shift.y(), 0.0);
       if (first_swing && (cmd.next_foothold_given >> f & 1U) != 0) {
         to.head<2>() = cmd.next_foothold[f];
       }
+      to.z() = footholdHeight(f, to.head<2>());
       first_swing = false;
       for (int i = k0; i < k1; ++i) {
         const double s = static_cast<double>(i - k0 + 1) / (k1 - k0);
-        Vector3 p = (1.0 - s) * from + s * to;
-        p.z() += 4.0 * step_height * s * (1.0 - s);
+        // Up first, then across: the horizontal travel follows a minimum-jerk blend (slow at
+        // lift-off and touchdown) under a parabolic lift, so the foot has risen most of its
+        // apex before it moves far. Linear in both, a q12 foot lifting 4 cm behind a 5.7 cm
+        // step was at 5.1 cm when it met the riser and stubbed.
+        const double across = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+        Vector3 p = (1.0 - across) * from + across * to;
+        p.z() = (1.0 - s) * from.z() + s * to.z() + 4.0 * step_height * s * (1.0 - s);
         targets_[i][f] = p;
       }
       from = to;

@@ -12,7 +12,8 @@ add_library(quadmpc_mujoco_robot STATIC
   src/mjcf_scene.cpp
   src/mujoco_model.cpp
   src/collision_geometry.cpp
-  src/mujoco_reference.cpp)
+  src/mujoco_reference.cpp
+  src/terrain.cpp)
 target_include_directories(quadmpc_mujoco_robot
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${QUADMPC_TINYXML_INCLUDE_DIR})

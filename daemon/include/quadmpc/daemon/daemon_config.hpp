@@ -121,6 +121,10 @@ struct GaitDefaults {
   //                0.13 and 0.36 m and q12 fell at 0.3 m/s.
   std::array<double, 6> max_speed{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
   std::array<double, 6> period{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
+  //   step_height_scale  times the commanded (or configured) step height. Default 1, the
+  //                bound's 0.73: at q12's blind-terrain lift of 0.385 h its top-speed bound fell
+  //                (at 0.28 h it kept within 10 %).
+  std::array<double, 6> step_height_scale{1.0, 1.0, 1.0, 1.0, 0.73, 1.0};
   std::array<double, 6> duty{kDerived, kDerived, kDerived, kDerived, kDerived, kDerived};
 };
 

@@ -133,7 +133,8 @@ class MpcPlanner {
   GaitScheduler scheduler_;
   CommandRateLimiter limiter_;
   FootholdPlanner footholds_;
-  std::array<double, kNumGaitTypes> max_speed_;  // m/s, gaits.max_speed
+  std::array<double, kNumGaitTypes> max_speed_;          // m/s, gaits.<gait>.max_speed
+  std::array<double, kNumGaitTypes> step_height_scale_;  // gaits.<gait>.step_height_scale
   double trim_gain_, trim_limit_;
   Eigen::Vector2d trim_ = Eigen::Vector2d::Zero();  // heading-frame vx, vy added to the command
   std::int64_t last_t_ns_ = 0;

@@ -128,6 +128,7 @@ SimulatorSection parse_simulator(const Section& s) {
   sim.initial_height_offset =
       s.number("initial_height_offset", sim.initial_height_offset, -1.0, 10.0);
   sim.ground_truth_rate_hz = s.number("ground_truth_rate_hz", sim.ground_truth_rate_hz, 1.0, 1e5);
+  if (s.node()["terrain"].IsDefined()) sim.terrain = s.text("terrain");
   const Section imu = s.child("imu", false);
   sim.imu.rate_hz = imu.number("rate_hz", sim.imu.rate_hz, 1.0, 1e5);
   sim.imu.gyro_noise = imu.number("gyro_noise", 0.0, 0.0, 10.0);

@@ -44,6 +44,13 @@ Simulation::Simulation(const SimConfig& config, const WarningSink& warn)
   scene.timestep = config_.simulator.timestep;
   scene.armature = config_.robot.armature;
   scene.ground_friction = config_.simulator.friction;
+  Terrain terrain;
+  try {
+    terrain = makeTerrain(config_.simulator.terrain);
+  } catch (const std::invalid_argument& e) {
+    throw SimConfigError(config_.path + ": simulator.terrain: " + e.what());
+  }
+  scene.terrain = terrain.boxes;
   scene.torque_motors = true;
   scene.feet = config_.robot.feet;
   scene.foot_radius = config_.robot.foot_radius;
@@ -108,7 +115,7 @@ Simulation::Simulation(const SimConfig& config, const WarningSink& warn)
   double* base = d.qpos + robot_.base_qpos;
   base[0] = pose.base_position[0];
   base[1] = pose.base_position[1];
-  base[2] = pose.base_position[2] + config_.simulator.initial_height_offset;
+  base[2] = pose.base_position[2] + config_.simulator.initial_height_offset + terrain.start_height;
   base[3] = pose.base_orientation_xyzw[3];  // MuJoCo: (w, x, y, z)
   base[4] = pose.base_orientation_xyzw[0];
   base[5] = pose.base_orientation_xyzw[1];

@@ -153,6 +153,15 @@ std::string make_mjcf_scene(const UrdfDescription& robot, BaseJoint base,
         << numbers({options.ground_friction, 0.005, 0.0001}) << "\" contype=\"" << kGroundContype
         << "\" conaffinity=\"" << kGroundConaffinity << "\"/>\n";
   }
+  for (std::size_t i = 0; i < options.terrain.size(); ++i) {
+    const TerrainBox& b = options.terrain[i];
+    out << "    <geom name=\"terrain" << i << "\" type=\"box\" pos=\""
+        << numbers({b.centre.x(), b.centre.y(), b.centre.z()}) << "\" size=\""
+        << numbers({b.half_size.x(), b.half_size.y(), b.half_size.z()}) << "\" euler=\""
+        << numbers({0.0, b.pitch, 0.0}) << "\" friction=\""
+        << numbers({options.ground_friction, 0.005, 0.0001}) << "\" contype=\"" << kGroundContype
+        << "\" conaffinity=\"" << kGroundConaffinity << "\" rgba=\"0.55 0.5 0.45 1\"/>\n";
+  }
   write_body(out, robot, collisions, robot.tree.root_link, nullptr, base, options, 2);
   out << "  </worldbody>\n";
   if (options.torque_motors && !robot.tree.moving_joints.empty()) {

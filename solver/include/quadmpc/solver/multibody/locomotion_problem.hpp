@@ -84,6 +84,13 @@ class LocomotionProblem {
   // its horizon to cover a slow gait's whole cycle. Allocation-free; dt > 0.
   void setKnotDt(double dt);
   double knotDt() const { return settings_.dt; }
+  // The ground plane fitted through the feet's last stance positions (foot frames): z = a + b·x +
+  // c·y as (a, b, c); the footholds' heights follow it (see update()).
+  const Eigen::Vector3d& groundPlane() const { return ground_plane_; }
+  // Where foot f last stood (its frame, world; valid after the first update()).
+  const Eigen::Vector3d& lastStance(int foot) const { return last_stance_[foot]; }
+  // Forgets the feet's last stance positions (the robot was moved or put down elsewhere).
+  void resetGround() { have_last_stance_ = false; }
 
   const std::shared_ptr<ShootingProblem>& problem() const { return problem_; }
   const std::shared_ptr<StateMultibody>& state() const { return state_; }
@@ -103,6 +110,10 @@ class LocomotionProblem {
     std::array<int, 4> swing, force, cone;
   };
   std::shared_ptr<CostSum> makeCosts(KnotTerms& terms, bool terminal);
+  void fitGroundPlane();
+  // The height of foot `foot`'s next foothold at (x, y): its last stance height, lowered by the
+  // plane's fall from there.
+  double footholdHeight(int foot, const Eigen::Vector2d& xy) const;
 
   std::shared_ptr<const dynamics::Model> model_;
   std::shared_ptr<StateMultibody> state_;
@@ -120,7 +131,14 @@ class LocomotionProblem {
   std::shared_ptr<ShootingProblem> problem_;
   std::vector<std::array<Eigen::Vector3d, 4>> targets_;
   std::array<Eigen::VectorXd, 16> holding_;  // control reference per stance mask
-  dynamics::Data pin_;                       // for the feet's positions at x0
+  // Blind terrain: where each foot last stood (its frame, world), and the plane fitted through
+  // those four points. A swing lands at its own foot's last height, lowered where the plane
+  // falls away (never raised: a foot that lands early on rising ground is caught by the
+  // contact, one still in the air when its stance starts is not).
+  std::array<Eigen::Vector3d, 4> last_stance_{};
+  bool have_last_stance_ = false;
+  Eigen::Vector3d ground_plane_ = Eigen::Vector3d::Zero();  // z = a + b·x + c·y: (a, b, c)
+  dynamics::Data pin_;                                      // for the feet's positions at x0
   Eigen::VectorXd xref_;
 };
 

@@ -59,7 +59,11 @@ struct MotorSettings {
 struct SimulatorSection {
   double timestep = 0.001;  // s
   double friction = 0.8;
-  double initial_height_offset = 0.0;   // m above the standing pose's base height at t = 0
+  double initial_height_offset = 0.0;  // m above the standing pose's base height at t = 0
+  // The ground's shape (tools/sim/mujoco/include/quadmpc/sim/mujoco/terrain.hpp): "flat",
+  // "step:height=0.05", "slope:angle=15", "stairs:rise=0.04,run=0.25", "rough:amplitude=0.03".
+  // The robot starts on the surface under its start (raised by a step-down's platform).
+  std::string terrain = "flat";
   double ground_truth_rate_hz = 500.0;  // CSV rows and the ground-truth topic
   ImuSettings imu;
   MotorSettings motors;

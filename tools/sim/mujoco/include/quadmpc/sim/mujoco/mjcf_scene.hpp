@@ -10,18 +10,20 @@
 
 #include "quadmpc/sim/mujoco/collision_geometry.hpp"
 #include "quadmpc/sim/mujoco/mujoco_model.hpp"
+#include "quadmpc/sim/mujoco/terrain.hpp"
 #include "quadmpc/sim/mujoco/urdf_description.hpp"
 
 namespace quadmpc::sim {
 
 struct SceneOptions {
-  double timestep = 0.001;        // s
-  double armature = 0.0;          // reflected rotor inertia on every moving joint, kg·m² (or kg)
-  bool ground = true;             // a plane at z = 0
-  double ground_friction = 0.8;   // sliding friction coefficient of the ground
-  bool torque_motors = true;      // one torque actuator per moving joint, named after the joint
-  double torque_limit = 0.0;      // |command| bound of the motors, N·m; 0 leaves them unbounded
-  std::vector<std::string> feet;  // foot links: a sphere where they have no shape
+  double timestep = 0.001;       // s
+  double armature = 0.0;         // reflected rotor inertia on every moving joint, kg·m² (or kg)
+  bool ground = true;            // a plane at z = 0
+  double ground_friction = 0.8;  // sliding friction coefficient of the ground
+  std::vector<TerrainBox> terrain;  // static boxes on the ground, with its friction (terrain.hpp)
+  bool torque_motors = true;        // one torque actuator per moving joint, named after the joint
+  double torque_limit = 0.0;        // |command| bound of the motors, N·m; 0 leaves them unbounded
+  std::vector<std::string> feet;    // foot links: a sphere where they have no shape
   std::optional<double> foot_radius;          // m, of those spheres
   std::vector<std::string> mesh_search_path;  // folders for package:// mesh URIs
   WarningSink warn;                           // dropped meshes and the like; empty: stderr
