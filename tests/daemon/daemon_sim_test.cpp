@@ -162,8 +162,8 @@ TEST_F(DaemonWithSim, TrotsAtHalfAMetrePerSecondFor20Seconds) {
 
 // The walk and the pace as real-time processes: the walk re-spaces the horizon over its 1 s
 // cycle (50 × 20 ms) and the pace sways on lateral pairs; each keeps within 10 % of 0.3 m/s.
-class DaemonWithSimGait : public DaemonWithSim, public ::testing::WithParamInterface<const char*> {
-};
+class DaemonWithSimGait : public DaemonWithSim,
+                          public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(DaemonWithSimGait, KeepsThreeTenthsOfAMetrePerSecondFor16Seconds) {
   auto sim = startSim();
@@ -177,9 +177,10 @@ TEST_P(DaemonWithSimGait, KeepsThreeTenthsOfAMetrePerSecondFor16Seconds) {
   ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
   ASSERT_GT(s.size(), 1000u);
   const Means m = means(s);
-  std::printf("%s at 0.3 m/s: mean forward %.3f m/s, lateral %.3f, height %.3f..%.3f m, tilt < "
-              "%.3f rad, solver %.0f Hz\n",
-              GetParam(), m.v_forward, m.v_lateral, m.z_min, m.z_max, m.tilt_max, solver_rate_);
+  std::printf(
+      "%s at 0.3 m/s: mean forward %.3f m/s, lateral %.3f, height %.3f..%.3f m, tilt < "
+      "%.3f rad, solver %.0f Hz\n",
+      GetParam(), m.v_forward, m.v_lateral, m.z_min, m.z_max, m.tilt_max, solver_rate_);
   EXPECT_LT(std::abs(m.v_forward - 0.3), 0.03);
   // No fall: above half the standing height, as the lockstep gait tests judge it (the pace's
   // first strides dip the trunk to 0.18 m before it settles at 0.26-0.30).

@@ -87,10 +87,10 @@ TEST_P(LockstepTerrain, TrotsAcrossBlindWithoutFalling) {
   const Result r = run(o);
   const Summary s = summarize(r);
   const Window w = window(r, 3.0, 14.0, SafetyState::Locomote);
-  std::printf("%s %s (%s): %.2f m made good of %.2f asked, trunk >= %.3f m over the ground, "
-              "tilt < %.3f\n",
-              c.robot.c_str(), c.kind.c_str(), o.terrain.c_str(), s.distance_x, 11.0 * vx,
-              s.min_z, w.tilt);
+  std::printf(
+      "%s %s (%s): %.2f m made good of %.2f asked, trunk >= %.3f m over the ground, "
+      "tilt < %.3f\n",
+      c.robot.c_str(), c.kind.c_str(), o.terrain.c_str(), s.distance_x, 11.0 * vx, s.min_z, w.tilt);
   EXPECT_TRUE(w.all_in_state) << transitions(r);
   EXPECT_EQ(r.failed_solves, 0);
   EXPECT_GT(s.min_z, 0.5 * config.robot.standing_height);
@@ -107,7 +107,7 @@ bool knownFailure(const std::string& robot, const std::string& kind) {
 
 std::vector<TerrainCase> cases() {
   std::vector<TerrainCase> out;
-  std::vector<std::string> kinds = {"step_up",   "step_down",  "slope_up",
+  std::vector<std::string> kinds = {"step_up",    "step_down", "slope_up",
                                     "slope_down", "stairs_up", "stairs_down"};
   for (int seed = 1; seed <= 5; ++seed) kinds.push_back("rough" + std::to_string(seed));
   for (const char* robot : {"q12", "pico", "lynx", "bison"})

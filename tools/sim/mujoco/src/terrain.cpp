@@ -18,8 +18,8 @@ Params parseParams(const std::string& text, const std::string& description) {
   std::size_t start = 0;
   while (start < text.size()) {
     const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                            : comma - start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
       throw std::invalid_argument("terrain '" + description + "': '" + item +
@@ -69,8 +69,9 @@ Terrain makeTerrain(const std::string& description) {
   t.description = description.empty() ? "flat" : description;
   const std::size_t colon = t.description.find(':');
   const std::string kind = t.description.substr(0, colon);
-  Params p = colon == std::string::npos ? Params{}
-                                        : parseParams(t.description.substr(colon + 1), t.description);
+  Params p = colon == std::string::npos
+                 ? Params{}
+                 : parseParams(t.description.substr(colon + 1), t.description);
   const double at = take(p, "at", 1.0, t.description);
   if (kind == "flat") {
     // nothing but the plane
