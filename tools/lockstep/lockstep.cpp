@@ -1,5 +1,10 @@
 #include "lockstep.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,14 +40,66 @@ std::uint64_t framesTaken(const sim::Simulation& s) {
 }
 
 // The loopback may deliver a datagram a moment after sendto returns: serve until the simulator
-// took every frame the loop sent (at most 1 s, a silent or lossy motor aside).
-void serveAll(sim::Simulation& s, std::uint64_t expected) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+// took every frame the loop sent, less those already given up on (at most 0.2 s a tick). Returns
+// the frames given up on this tick. Without the running count, one lost datagram made every
+// later tick wait out the limit: a run then crawled at 5 ticks a second.
+std::uint64_t serveAll(sim::Simulation& s, std::uint64_t expected) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
   s.serve_buses();
   while (framesTaken(s) < expected && std::chrono::steady_clock::now() < give_up) {
     s.serve_buses();
   }
+  const std::uint64_t taken = framesTaken(s);
+  return taken < expected ? expected - taken : 0;
 }
+
+// Holds a block of `count` consecutive UDP ports that no other process holds, from `base` on
+// (stepping by `count`), until released just before the simulator binds them as the hub of each
+// bus. A udp:// bus that finds its port taken joins that hub as a peer, so two lockstep runs on
+// one port traded each other's frames (and one, short of frames, crawled at a tick a second).
+class PortBlock {
+ public:
+  PortBlock(int base, int count) {
+    for (int attempt = 0; attempt < 64 && base + count <= 65535; ++attempt, base += count) {
+      if (hold(base, count)) {
+        base_ = base;
+        return;
+      }
+    }
+    throw std::runtime_error("quadmpc-lockstep: no free block of " + std::to_string(count) +
+                             " UDP ports");
+  }
+  ~PortBlock() { release(); }
+  PortBlock(const PortBlock&) = delete;
+  PortBlock& operator=(const PortBlock&) = delete;
+  int base() const { return base_; }
+  void release() {
+    for (int fd : fds_) ::close(fd);
+    fds_.clear();
+  }
+
+ private:
+  bool hold(int base, int count) {
+    release();
+    for (int p = base; p < base + count; ++p) {
+      const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+      if (fd < 0) return false;
+      sockaddr_in a{};
+      a.sin_family = AF_INET;
+      a.sin_port = htons(static_cast<std::uint16_t>(p));
+      a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
+        ::close(fd);
+        release();
+        return false;
+      }
+      fds_.push_back(fd);
+    }
+    return true;
+  }
+  int base_ = 0;
+  std::vector<int> fds_;
+};
 
 }  // namespace
 
@@ -57,12 +114,16 @@ RobotSize robotSize(const Options& options) {
 Result run(const Options& options, const std::function<void(const Sample&)>& progress) {
   // Every bus of the config, on consecutive udp:// ports.
   std::vector<std::string> buses;
+  std::unique_ptr<PortBlock> ports;
   {
     const daemon::DaemonConfig as_given =
         daemon::loadDaemonConfig(options.config, {}, options.settings);
+    ports = std::make_unique<PortBlock>(options.udp_port_base,
+                                        static_cast<int>(as_given.motors.buses.size()));
+    const int base = ports->base();
     for (std::size_t b = 0; b < as_given.motors.buses.size(); ++b) {
-      buses.push_back(as_given.motors.buses[b].name + "=udp://127.0.0.1:" +
-                      std::to_string(options.udp_port_base + static_cast<int>(b)));
+      buses.push_back(as_given.motors.buses[b].name +
+                      "=udp://127.0.0.1:" + std::to_string(base + static_cast<int>(b)));
     }
   }
   sim::SimConfig sim_config = sim::load_sim_config(options.config);
@@ -73,6 +134,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
       daemon::loadDaemonConfig(options.config, buses, options.settings);
   const auto model = std::make_shared<const dynamics::Model>(daemon::buildRobotModel(config));
 
+  ports->release();
   sim::Simulation simulation(sim_config);  // first on each port: the hub
   auto shared = std::make_unique<daemon::SharedState>();
   daemon::ControlLoop loop(config, *model, *shared);
@@ -88,6 +150,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   shared->commands.publish(command);
 
   Result result;
+  std::uint64_t& lost_frames = result.lost_frames;
   result.duration = options.duration;
   result.standing_height = config.robot.standing_height;
   result.mass = dynamics::totalMass(*model);
@@ -146,7 +209,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     }
 
     // Simulator: answer the previous tick's frames, step, IMU.
-    serveAll(simulation, framesSent(loop));
+    lost_frames += serveAll(simulation, framesSent(loop) - lost_frames);
     const sim::StepOutputs stepped = simulation.step();
     if (stepped.imu) {
       daemon::ImuMail& m = shared->imu.writeSlot();

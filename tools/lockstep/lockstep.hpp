@@ -88,9 +88,12 @@ struct Result {
   std::vector<double> solve_s;  // wall time of each plan()
   int solves = 0;
   int failed_solves = 0;
-  int stalled_ticks = 0;                 // ticks inside blackouts (no sample is recorded for them)
-  int low_ticks = 0;                     // blackout ticks with the trunk below 0.12 m
-  std::vector<std::string> transitions;  // "t: FROM -> TO (reason): text"
+  int stalled_ticks = 0;  // ticks inside blackouts (no sample is recorded for them)
+  // CAN frames the daemon sent that the simulator never took (a silent motor's, or datagrams the
+  // loopback lost).
+  std::uint64_t lost_frames = 0;
+  int low_ticks = 0;                          // blackout ticks with the trunk below 0.12 m
+  std::vector<std::string> transitions;       // "t: FROM -> TO (reason): text"
   std::vector<std::string> transition_names;  // "FROM -> TO (reason)", the same transitions
   double duration = 0.0;                      // s, Options::duration
   double standing_height = 0.0;               // m, the config's standing pose

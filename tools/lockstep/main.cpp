@@ -190,6 +190,9 @@ int main(int argc, char** argv) {
     std::printf("solves %d (failed %d), plan() median %.2f ms p90 %.2f ms max %.2f ms\n", r.solves,
                 r.failed_solves, 1e3 * solve[solve.size() / 2], 1e3 * solve[solve.size() * 9 / 10],
                 1e3 * solve.back());
+  if (r.lost_frames > 0)
+    std::printf("CAN frames sent but never taken by the simulator: %llu\n",
+                static_cast<unsigned long long>(r.lost_frames));
   if (r.stalled_ticks > 0)
     std::printf("blackouts: %d ticks, %d of them with the trunk below %.3f m\n", r.stalled_ticks,
                 r.low_ticks, o.low_height_ratio * r.standing_height);
