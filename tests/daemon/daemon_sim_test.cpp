@@ -36,6 +36,30 @@ class DaemonWithSim : public quadmpc::test::DaemonSimSession {
   static constexpr double kStandingHeight = 0.2848;
   // The commanded body height (config/q12.yaml gaits.body_height).
   static constexpr double kBodyHeight = 0.285;
+
+  // Stands the robot up under the MPC, has quadmpc-ctl walk with `walk_args`, lets 4 s
+  // accelerate and settle and records the next 16 s. `settle_z_min` is the lowest trunk of the
+  // first 4 s. Fails the test (fatally) when the daemon leaves LOCOMOTE.
+  Means locomoteFor16Seconds(const std::vector<std::string>& walk_args, double& settle_z_min) {
+    auto sim = startSim();
+    auto daemon = startDaemon();
+    standUnderMpc(*sim, *daemon);
+    auto walker = walk(walk_args);
+    Means m;
+    [&] {
+      ASSERT_TRUE(waitFor([&] { return mode_ == kModeLocomote; }, 20s)) << logs(*sim, *daemon);
+      const auto settle = record(4s, kModeLocomote);
+      ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
+      const auto s = record(16s, kModeLocomote);
+      ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
+      ASSERT_GT(s.size(), 1000u);
+      settle_z_min = means(settle).z_min;
+      m = means(s);
+    }();
+    walker->signal(SIGINT);
+    walker->wait(10s);
+    return m;
+  }
 };
 
 #ifndef QUADMPC_SIM_GAIT_TESTS
@@ -136,28 +160,18 @@ TEST_F(DaemonWithSim, EStopFromQuadmpcCtlDampsAtOnce) {
 // simulated world pauses with them (quadmpc-sim --max-catch-up). tests/lockstep checks the
 // controller blacked out while the world moves on, on simulated time.
 TEST_F(DaemonWithSim, TrotsAtHalfAMetrePerSecondFor20Seconds) {
-  auto sim = startSim();
-  auto daemon = startDaemon();
-  standUnderMpc(*sim, *daemon);
-  auto walker = walk({"--vx", "0.5", "--duration", "40"});
-  ASSERT_TRUE(waitFor([&] { return mode_ == kModeLocomote; }, 20s)) << logs(*sim, *daemon);
   // 20 s of trot: the first 4 s accelerate (1 m/s² limit) and settle, the next 16 s count.
-  const auto settle = record(4s, kModeLocomote);
-  ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
-  const auto s = record(16s, kModeLocomote);
-  ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
-  ASSERT_GT(s.size(), 1000u);
-  const Means m = means(s);
+  double settle_z_min = 0.0;
+  const Means m = locomoteFor16Seconds({"--vx", "0.5", "--duration", "40"}, settle_z_min);
+  if (HasFatalFailure()) return;
   std::printf(
       "trot at 0.5 m/s: mean forward %.3f m/s, lateral %.3f m/s, yaw rate %.3f rad/s, "
       "height %.3f..%.3f m, tilt < %.3f rad, solver %.0f Hz\n",
       m.v_forward, m.v_lateral, m.yaw_rate, m.z_min, m.z_max, m.tilt_max, solver_rate_);
   EXPECT_LT(std::abs(m.v_forward - 0.5), 0.05);
-  EXPECT_GT(std::min(means(settle).z_min, m.z_min), 0.2);  // no fall
+  EXPECT_GT(std::min(settle_z_min, m.z_min), 0.2);  // no fall
   EXPECT_LT(m.tilt_max, 0.3);
   EXPECT_EQ(fault_mask_, 0u) << reasons_;
-  walker->signal(SIGINT);
-  walker->wait(10s);
 }
 
 // The walk and the pace as real-time processes: the walk re-spaces the horizon over its 1 s
@@ -166,17 +180,10 @@ class DaemonWithSimGait : public DaemonWithSim,
                           public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(DaemonWithSimGait, KeepsThreeTenthsOfAMetrePerSecondFor16Seconds) {
-  auto sim = startSim();
-  auto daemon = startDaemon();
-  standUnderMpc(*sim, *daemon);
-  auto walker = walk({"--vx", "0.3", "--gait", GetParam(), "--duration", "40"});
-  ASSERT_TRUE(waitFor([&] { return mode_ == kModeLocomote; }, 20s)) << logs(*sim, *daemon);
-  const auto settle = record(4s, kModeLocomote);
-  ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
-  const auto s = record(16s, kModeLocomote);
-  ASSERT_FALSE(left_mode_) << logs(*sim, *daemon);
-  ASSERT_GT(s.size(), 1000u);
-  const Means m = means(s);
+  double settle_z_min = 0.0;
+  const Means m =
+      locomoteFor16Seconds({"--vx", "0.3", "--gait", GetParam(), "--duration", "40"}, settle_z_min);
+  if (HasFatalFailure()) return;
   std::printf(
       "%s at 0.3 m/s: mean forward %.3f m/s, lateral %.3f, height %.3f..%.3f m, tilt < "
       "%.3f rad, solver %.0f Hz\n",
@@ -184,11 +191,9 @@ TEST_P(DaemonWithSimGait, KeepsThreeTenthsOfAMetrePerSecondFor16Seconds) {
   EXPECT_LT(std::abs(m.v_forward - 0.3), 0.03);
   // No fall: above half the standing height, as the lockstep gait tests judge it (the pace's
   // first strides dip the trunk to 0.18 m before it settles at 0.26-0.30).
-  EXPECT_GT(std::min(means(settle).z_min, m.z_min), 0.5 * 0.2848);
+  EXPECT_GT(std::min(settle_z_min, m.z_min), 0.5 * kStandingHeight);
   EXPECT_LT(m.tilt_max, 0.3);
   EXPECT_EQ(fault_mask_, 0u) << reasons_;
-  walker->signal(SIGINT);
-  walker->wait(10s);
 }
 
 INSTANTIATE_TEST_SUITE_P(WalkAndPace, DaemonWithSimGait, ::testing::Values("walk", "pace"));

@@ -33,8 +33,7 @@ struct GaitCase {
 };
 
 const char* gaitName(dds::Gait g) {
-  static const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
-  return names[static_cast<int>(g)];
+  return dds::to_string(g);
 }
 
 void PrintTo(const GaitCase& c, std::ostream* os) {

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "lockstep.hpp"
+#include "quadmpc/daemon/gait.hpp"
 
 using quadmpc::lockstep::Event;
 
@@ -66,17 +67,16 @@ int main(int argc, char** argv) {
       vy = std::stod(value());
     else if (a == "--gait") {
       const std::string name = value();
-      const char* names[] = {"stand", "trot", "walk", "pace", "bound", "pronk"};
-      int found = -1;
-      for (int g = 0; g < 6; ++g)
-        if (name == names[g]) found = g;
-      if (found < 0) {
-        std::fprintf(
-            stderr, "quadmpc-lockstep: unknown gait '%s' (stand, trot, walk, pace, bound, pronk)\n",
-            name.c_str());
+      // The daemon's gait names; its GaitType and the DDS Gait share their numbering.
+      const auto found = quadmpc::daemon::gaitFromString(name);
+      if (!found) {
+        std::fprintf(stderr,
+                     "quadmpc-lockstep: unknown gait '%s' (stand, trot, walk, pace, bound, "
+                     "pronk)\n",
+                     name.c_str());
         return 2;
       }
-      gait = static_cast<quadmpc::dds::Gait>(found);
+      gait = static_cast<quadmpc::dds::Gait>(*found);
     } else if (a == "--push")
       push_force = std::stod(value());
     else if (a == "--summary-json")
