@@ -55,6 +55,12 @@ add_subdirectory(lockstep)
 add_subdirectory(setup)
 add_subdirectory(replay)
 
+# tools/demo-report: its numbers against a synthetic run, its figures (matplotlib), and the
+# report without matplotlib.
+add_test(NAME tools.demo_report
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/demo_report/test_demo_report.py)
+set_tests_properties(tools.demo_report PROPERTIES LABELS "unit;demo-report" TIMEOUT 120)
+
 # The executables the tsan preset runs: `cmake --build build/tsan --target threading_tests`.
 get_property(threading_tests GLOBAL PROPERTY QUADMPC_THREADING_TESTS)
 add_custom_target(threading_tests DEPENDS ${threading_tests})
