@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
@@ -115,10 +116,30 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "quadmpcd: %s: solver: %s\n", config_path.c_str(), e.what());
       return 1;
     }
-    std::printf("%s: valid (%zu buses, %zu motors, MPC %d knots x %g s)\n", config_path.c_str(),
+    // The enclave too: a robot that would refuse to start must not pass the check.
+    if (config.security.enable) {
+      const auto problems = quadmpc::dds::checkEnclave(config.security, std::time(nullptr));
+      for (const auto& p : problems) std::fprintf(stderr, "quadmpcd: %s\n", p.c_str());
+      if (!problems.empty()) return 1;
+    }
+    std::printf("%s: valid (%zu buses, %zu motors, MPC %d knots x %g s%s)\n", config_path.c_str(),
                 config.motors.buses.size(), config.motors.motors.size(), config.solver.knots,
-                config.solver.dt);
+                config.solver.dt,
+                config.security.enable
+                    ? (", DDS Security enclave " + config.security.enclave).c_str()
+                    : ", DDS Security off");
     return 0;
+  }
+
+  // Fail closed before anything starts: security asked for and unusable stops the daemon here.
+  quadmpc::dds::SecurityPlan security;
+  try {
+    security = quadmpc::dds::planSecurity(config.security);
+  } catch (const quadmpc::dds::SecurityError& e) {
+    for (const auto& reason : e.reasons()) std::fprintf(stderr, "quadmpcd: %s\n", reason.c_str());
+    std::fprintf(stderr, "quadmpcd: refusing to start with DDS Security not usable (%s)\n",
+                 config.security.source.c_str());
+    return 1;
   }
 
   // Asynchronous logging: the threads that log never wait for the terminal.
@@ -167,7 +188,8 @@ int main(int argc, char** argv) {
           !failed.empty())
         spdlog::warn("I/O thread scheduling not applied: {}", failed);
       try {
-        quadmpc::daemon::runIoThread(config, model, *shared, loop.transitions(), record_dir);
+        quadmpc::daemon::runIoThread(config, model, *shared, loop.transitions(), security,
+                                     record_dir);
       } catch (const std::exception& e) {
         spdlog::error("I/O thread: {}", e.what());
         io_failed.store(true);

@@ -9,7 +9,12 @@
        - the robot's computer talks to the team over a wired link, interface eth0, address
          192.168.123.10 (a dedicated subnet keeps DDS traffic off the office network);
        - operators' laptops sit on the same subnet (192.168.123.0/24);
-       - Wi-Fi drops multicast packets freely, so discovery is unicast to known peers. -->
+       - Wi-Fi drops multicast packets freely, so discovery is unicast to known peers.
+
+     The allow-list: <Interfaces> keeps DDS on the robot link only, and <Peers> is where
+     discovery is sent. Cyclone does not drop packets from an unlisted machine by itself; DDS
+     Security (tools/keys/README.md) refuses any participant without the robot's certificates,
+     and config/dds/robot-firewall.nft drops DDS packets from machines not listed here. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <!-- "any": the same settings for every domain id. -->
   <Domain id="any">

@@ -113,6 +113,9 @@ commands:
   max_body_height: 0.40       # m; default 1.4*h (0.40)
   velocity_timeout_s: 0.5     # a velocity older than this decays to zero (a dead sender stops)
   velocity_decay_s: 0.2       # length of that ramp (0: at once)
+  command_lease_s: 1.0        # 0..60 s: one commanding participant at a time; it keeps the lease
+                              # this long after its last gait/velocity command, others are
+                              # refused meanwhile (0: no arbitration). The e-stop always passes.
 
 # Defaults when a command leaves them open; within commands: bounds. Keys left out are scaled to
 # h as above.
@@ -165,6 +168,14 @@ telemetry:
   status_rate_hz: 20          # 1..1000, rt/quadmpc/status
   odometry_rate_hz: 100       # 1..1000, rt/odom
   dds_domain: -1              # -1: ROS_DOMAIN_ID (default 0); else 0..232
+
+# DDS Security (tools/keys/README.md). Without this section ROS 2's ROS_SECURITY_* variables
+# decide (off unless ROS_SECURITY_ENABLE=true). Left commented here: the keystore must exist.
+# security:
+#   keystore: ../keys         # made by tools/keys/quadmpc-keys; relative to this file
+#   enclave: /robot           # default /robot
+#   enforce: true             # default true: a missing or broken enclave stops the daemon
+#   enable: true              # default true when the section is present
 
 solver:                       # the whole-body FDDP MPC of the solver thread
   knots: 50                   # 2..100 knots over the horizon

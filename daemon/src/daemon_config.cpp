@@ -183,6 +183,30 @@ void parseRobot(const YAML::Node& root, const std::string& file, const std::stri
   s.rejectUnknown();
 }
 
+// security: {keystore, enclave, enforce}. The section asks for DDS Security (enforced unless
+// it says otherwise); without it, ROS 2's variables decide, as they would for a ROS 2 node.
+void parseSecurity(const YAML::Node& root, const std::string& file, DaemonConfig& c,
+                   std::vector<std::string>& errors) {
+  c.security = dds::securityFromEnvironment("/robot");
+  Section s(root["security"], "security", file, errors);
+  if (!s.present()) return;
+  c.security.source = file + ": security";
+  c.security.enable = true;
+  c.security.enforce = true;
+  c.security.keystore.clear();
+  s.boolean("enable", c.security.enable);
+  s.boolean("enforce", c.security.enforce);
+  s.text("keystore", c.security.keystore);
+  s.text("enclave", c.security.enclave);
+  s.rejectUnknown();
+  if (c.security.enable && c.security.keystore.empty())
+    s.error(s.key("keystore"), "missing (the keystore made by quadmpc-keys create)");
+  // A relative keystore is relative to the config file, like robot.urdf.
+  const auto dir = std::filesystem::path(file).parent_path();
+  if (!c.security.keystore.empty() && std::filesystem::path(c.security.keystore).is_relative())
+    c.security.keystore = (dir / c.security.keystore).lexically_normal().string();
+}
+
 void parseDaemonSections(const YAML::Node& root, const std::string& file, DaemonConfig& c,
                          std::vector<std::string>& errors) {
   {
@@ -283,6 +307,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("max_body_height", k.max_body_height, 0.0, 2.0);
     s.number("velocity_timeout_s", k.velocity_timeout_s, 0.01, 60.0);
     s.number("velocity_decay_s", k.velocity_decay_s, 0.0, 60.0);
+    s.number("command_lease_s", k.command_lease_s, 0.0, 60.0);
     const auto order = [&](const char* lo, double a, const char* hi, double b) {
       if (a > b) s.error(s.key(lo), fmt::format("{} is above {} = {}", a, hi, b));
     };
@@ -363,6 +388,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.boolean("lock_memory", c.threads.lock_memory);
     s.rejectUnknown();
   }
+  parseSecurity(root, file, c, errors);
   {
     Section s(root["telemetry"], "telemetry", file, errors);
     s.number("joint_states_rate_hz", c.telemetry.joint_states_rate_hz, 100.0, 1000.0);
@@ -621,7 +647,7 @@ DaemonConfig loadDaemonConfig(const std::string& path,
 
   static const std::set<std::string> sections = {
       "buses",    "motors", "robot",     "simulator", "control",   "imu",   "safety",
-      "commands", "gaits",  "estimator", "threads",   "telemetry", "solver"};
+      "commands", "gaits",  "estimator", "threads",   "telemetry", "solver",   "security"};
   for (const auto& kv : root) {
     const auto name = kv.first.as<std::string>();
     if (!sections.count(name)) errors.push_back(fmt::format("{}: {}: unknown section", path, name));

@@ -98,11 +98,20 @@ class SolveStats {
 }  // namespace
 
 void runIoThread(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared,
-                 TransitionLog& transitions, const std::string& record_dir) {
+                 TransitionLog& transitions, const dds::SecurityPlan& security,
+                 const std::string& record_dir) {
   const dds_domainid_t domain = config.telemetry.dds_domain >= 0
                                     ? static_cast<dds_domainid_t>(config.telemetry.dds_domain)
                                     : dds::ros_domain_id_from_environment();
-  dds::Participant participant(domain);
+  dds::Participant participant(domain, security);
+  if (security.secure) {
+    spdlog::info("DDS Security: enclave {} ({}); only permitted participants are heard",
+                 config.security.enclave, security.files.directory);
+  } else {
+    spdlog::warn(
+        "DDS Security off: any participant on the network may command this robot (see "
+        "tools/keys/README.md)");
+  }
   dds::GaitParameters initial;
   initial.step_period = config.gaits.step_period;
   initial.duty_factor = config.gaits.duty_factor;

@@ -31,6 +31,12 @@ quadmpc_add_gtest(daemon_solver_pacing_test SOURCES solver_pacing_test.cpp
 quadmpc_add_gtest(daemon_cli_test SOURCES daemon_cli_test.cpp LABELS integration TIMEOUT 120)
 target_compile_definitions(daemon_cli_test PRIVATE QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>")
 add_dependencies(daemon_cli_test quadmpcd)
+quadmpc_add_gtest(daemon_security_cli_test
+  SOURCES daemon_security_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/security/support/keystore.cpp
+  LABELS integration TIMEOUT 120)
+target_include_directories(daemon_security_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/security)
+target_compile_definitions(daemon_security_cli_test PRIVATE QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>")
+add_dependencies(daemon_security_cli_test quadmpcd)
 
 if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # A process test of quadmpcd with quadmpc-sim (daemon_sim_session.hpp): the three programs'
@@ -52,4 +58,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # lynx and bison (the configs quadmpc-setup wrote): stand, trot at 0.25·sqrt(g·h), sit, exit.
   quadmpc_add_daemon_sim_test(daemon_sim_robots_test SOURCES daemon_sim_robots_test.cpp
     LABELS sim)
+  # The closed loop with every process under DDS Security (tools/keys/quadmpc-keys).
+  quadmpc_add_daemon_sim_test(daemon_sim_secure_test
+    SOURCES daemon_sim_secure_test.cpp ${PROJECT_SOURCE_DIR}/tests/security/support/keystore.cpp
+    LABELS sim)
+  target_include_directories(daemon_sim_secure_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/security)
 endif()

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -81,7 +82,7 @@ class DaemonSimSession : public ::testing::Test {
 
   void SetUp() override {
     static int instance = 0;
-    domain_ = lockFreeDomain();
+    domain_ = lockFreeDomain(domains_[0], domains_[1]);
     ::setenv("ROS_DOMAIN_ID", std::to_string(domain_).c_str(), 1);
     const YAML::Node source = YAML::LoadFile(source_path("config/" + robot_ + ".yaml"));
     standing_height_ = source["robot"]["standing_pose"]["base_position"][2].as<double>();
@@ -109,7 +110,10 @@ class DaemonSimSession : public ::testing::Test {
     dir_ = std::filesystem::temp_directory_path() /
            ("quadmpcd-sim-test-" + std::to_string(::getpid()) + "-" + std::to_string(instance));
     std::filesystem::create_directories(dir_);
-    participant_ = std::make_unique<dds::Participant>(static_cast<dds_domainid_t>(domain_));
+    // As an observer when the test runs the processes under DDS Security (ROS_SECURITY_*).
+    participant_ = std::make_unique<dds::Participant>(
+        static_cast<dds_domainid_t>(domain_),
+        dds::planSecurity(dds::securityFromEnvironment("/observer")));
     status_topic_ =
         std::make_unique<dds::Topic<dds::msg::Status>>(*participant_, dds::topics::kStatus);
     status_reader_ = std::make_unique<dds::Reader<dds::msg::Status>>(*participant_, *status_topic_,
@@ -277,7 +281,8 @@ class DaemonSimSession : public ::testing::Test {
                                 kModeStand = 3, kModeLocomote = 4, kModeSitDown = 5, kModeFault = 6;
 
   std::string robot_, age_limit_s_;
-  double standing_height_ = NAN;  // robot.standing_pose.base_position z of the config
+  std::array<int, 2> domains_ = {231, 250};  // the range lockFreeDomain picks from
+  double standing_height_ = NAN;             // robot.standing_pose.base_position z of the config
   int domain_ = 0;
   std::vector<std::string> buses_;
   std::filesystem::path dir_;

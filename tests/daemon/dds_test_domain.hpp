@@ -1,6 +1,7 @@
 #pragma once
-// A DDS domain for one quadmpcd test process: 231..250, each held with an advisory lock on a
-// file for the process's lifetime, so daemons of tests run in parallel never hear each other.
+// A DDS domain for one quadmpcd test process: 231..250 unless asked otherwise, each held with an
+// advisory lock on a file for the process's lifetime, so daemons of tests run in parallel never
+// hear each other. (DDS Security in Cyclone takes domain ids up to 230 only.)
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -12,9 +13,9 @@
 
 namespace quadmpc::test {
 
-inline int lockFreeDomain() {
+inline int lockFreeDomain(int first = 231, int last = 250) {
   static int held_fd = -1;
-  for (int domain = 231; domain <= 250; ++domain) {
+  for (int domain = first; domain <= last; ++domain) {
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("quadmpc-test-dds-domain-" + std::to_string(domain) + ".lock"))
                                  .string();
@@ -27,8 +28,8 @@ inline int lockFreeDomain() {
     }
     ::close(fd);
   }
-  ADD_FAILURE() << "no free DDS test domain in 231..250";
-  return 231;
+  ADD_FAILURE() << "no free DDS test domain in " << first << ".." << last;
+  return first;
 }
 
 }  // namespace quadmpc::test

@@ -62,8 +62,11 @@ std::string Cli::text(const std::string& flag, const std::string& fallback) cons
 }
 
 void Cli::allow_only(const std::set<std::string>& allowed) const {
+  // Every command talks DDS, so every command takes the security options.
+  static const std::set<std::string> common = {"keystore", "enclave"};
   for (const auto& [name, value] : flags_) {
-    if (allowed.count(name) == 0) throw UsageError("unknown option --" + name);
+    if (allowed.count(name) == 0 && common.count(name) == 0)
+      throw UsageError("unknown option --" + name);
   }
 }
 

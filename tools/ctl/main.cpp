@@ -52,6 +52,10 @@ void print_help() {
       "common options:\n"
       "  --domain N              DDS domain (default: $ROS_DOMAIN_ID, else 0)\n"
       "  --wait S                how long to look for the daemon (default 2)\n"
+      "  --keystore DIR          DDS Security keystore (quadmpc-keys); default: ROS 2's\n"
+      "                          ROS_SECURITY_KEYSTORE when ROS_SECURITY_ENABLE=true\n"
+      "  --enclave NAME          the keystore's enclave to act as (default /operator; an\n"
+      "                          observer may only watch, an estop only stop)\n"
       "  -h, --help              this text\n"
       "\n"
       "exit codes: 0 ok, 1 DDS error, 2 bad command line, 3 no daemon seen within --wait,\n"
@@ -76,7 +80,9 @@ int run(int argc, char** argv) {
   const double wait_s = cli.number("wait", 2.0);
   if (wait_s < 0.0) throw UsageError("--wait must be >= 0");
 
-  quadmpc::dds::Participant participant(static_cast<dds_domainid_t>(domain));
+  const auto security = quadmpc::dds::planSecurity(quadmpc::dds::securityFromCommandLine(
+      cli.text("keystore", ""), cli.text("enclave", ""), "/operator"));
+  quadmpc::dds::Participant participant(static_cast<dds_domainid_t>(domain), security);
   Context context{participant, std::chrono::milliseconds(static_cast<long>(wait_s * 1000.0)),
                   g_interrupted};
   if (command == "stand" || command == "sit" || command == "damp") {
@@ -102,6 +108,9 @@ int main(int argc, char** argv) {
   } catch (const quadmpc::ctl::UsageError& e) {
     fmt::print(stderr, "quadmpc-ctl: {}\n(see quadmpc-ctl --help)\n", e.what());
     return quadmpc::ctl::kUsage;
+  } catch (const quadmpc::dds::SecurityError& e) {
+    for (const auto& reason : e.reasons()) fmt::print(stderr, "quadmpc-ctl: {}\n", reason);
+    return quadmpc::ctl::kFailure;
   } catch (const quadmpc::dds::DdsError& e) {
     fmt::print(stderr, "quadmpc-ctl: DDS error: {}\n", e.what());
     return quadmpc::ctl::kFailure;

@@ -3,7 +3,10 @@
 // rt/quadmpc/status through StatusWriter, exactly as the daemon wires them.
 //
 //   dds_status_peer --domain N [--seconds S] [--rate HZ] [--timeout S] [--decay S]
+//                   [--lease S] [--keystore DIR --enclave NAME]
 //
+// With --keystore it joins under DDS Security as the daemon would (enforced, planSecurity),
+// and exits 3 with the reasons on stderr when the enclave is refused.
 // Status reports 12 motors (fixed made-up temperatures) and two buses, mode = the commanded
 // mode (MODE_FAULT with FAULT_ESTOP while the e-stop is latched), and solver figures that count
 // up so a reader can tell samples apart.
@@ -23,13 +26,20 @@ struct Options {
   double seconds = 20.0;
   double rate = 50.0;
   quadmpc::dds::CommandLimits limits;
+  std::string keystore, enclave;
 };
 
 bool parse(int argc, char** argv, Options& o) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const double value = std::strtod(argv[i + 1], nullptr);
-    if (flag == "--domain")
+    if (flag == "--keystore")
+      o.keystore = argv[i + 1];
+    else if (flag == "--enclave")
+      o.enclave = argv[i + 1];
+    else if (flag == "--lease")
+      o.limits.command_lease_s = value;
+    else if (flag == "--domain")
       o.domain = static_cast<int>(value);
     else if (flag == "--seconds")
       o.seconds = value;
@@ -53,10 +63,18 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, options)) {
     std::fprintf(stderr,
                  "usage: dds_status_peer --domain N [--seconds S] [--rate HZ] "
-                 "[--timeout S] [--decay S]\n");
+                 "[--timeout S] [--decay S] [--lease S] [--keystore DIR --enclave NAME]\n");
     return 2;
   }
-  Participant participant(options.domain);
+  SecurityPlan security;
+  try {
+    security = planSecurity(securityFromCommandLine(options.keystore, options.enclave, "/robot"));
+  } catch (const SecurityError& e) {
+    for (const auto& reason : e.reasons())
+      std::fprintf(stderr, "dds_status_peer: %s\n", reason.c_str());
+    return 3;
+  }
+  Participant participant(options.domain, security);
   CommandFilter filter(options.limits);
   CommandInput input(participant, filter);
   StatusWriter status(participant);

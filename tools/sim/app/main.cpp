@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "quadmpc/dds/security.hpp"
 #include "quadmpc/sim/sim_program.hpp"
 
 namespace {
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
                  s.steps, s.sim_time_s, s.wall_time_s,
                  s.wall_time_s > 0 ? s.sim_time_s / s.wall_time_s : 0.0, s.late_steps,
                  s.max_lateness_s * 1e3, s.pauses, s.paused_s);
+  } catch (const quadmpc::dds::SecurityError& e) {
+    for (const auto& reason : e.reasons()) std::fprintf(stderr, "quadmpc-sim: %s\n", reason.c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quadmpc-sim: %s\n", e.what());
     return 1;

@@ -5,3 +5,5 @@ find_package(benchmark REQUIRED)
 add_executable(dds_command_latency_bench command_latency_bench.cpp)
 target_link_libraries(dds_command_latency_bench PRIVATE quadmpc::dds benchmark::benchmark)
 quadmpc_target_defaults(dds_command_latency_bench)
+target_compile_definitions(dds_command_latency_bench PRIVATE
+  QUADMPC_KEYS_TOOL="${PROJECT_SOURCE_DIR}/tools/keys/quadmpc-keys")

@@ -154,6 +154,11 @@ void CommandFilter::on_estop(bool engage, std::int64_t /*now_ns*/) {
   ++snapshot_.sequence;
 }
 
+void CommandFilter::count_refusal(std::string_view what, std::string reason) {
+  ++snapshot_.rejected;
+  last_rejection_ = fmt::format("{}: {}", what, reason);
+}
+
 void CommandFilter::reject(std::string_view what, std::string reason) {
   ++snapshot_.rejected;
   sink_(fmt::format("rejected {}: {} (previous command stays in force; {} rejected so far)", what,

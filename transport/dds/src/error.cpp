@@ -9,6 +9,8 @@ std::string describe(std::string_view what, dds_return_t code) {
   std::string text(what);
   text += ": ";
   text += dds_strretcode(code);
+  if (code == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY)
+    text += " (this enclave's permissions do not grant it: see quadmpc-keys show)";
   return text;
 }
 }  // namespace

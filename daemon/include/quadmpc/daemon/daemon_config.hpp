@@ -4,7 +4,7 @@
 //
 // Sections: buses: and motors: (transport/can's motor table), robot: (shared with the
 // simulator), and the daemon's own: control:, imu:, safety:, commands:, gaits:, threads:,
-// telemetry:, solver:. config/examples/quadmpcd-commented.yaml documents every key.
+// telemetry:, solver:, security:. config/examples/quadmpcd-commented.yaml documents every key.
 #include <array>
 #include <limits>
 #include <map>
@@ -16,6 +16,8 @@
 #include "quadmpc/can/motor_table.hpp"
 #include "quadmpc/daemon/control_core.hpp"
 #include "quadmpc/dds/command_limits.hpp"
+#include "quadmpc/dds/security.hpp"
+#include "quadmpc/dds/security.hpp"
 #include "quadmpc/dynamics/model.hpp"
 
 namespace quadmpc::daemon {
@@ -206,6 +208,9 @@ struct DaemonConfig {
   ThreadsConfig threads;
   TelemetryConfig telemetry;
   SolverConfig solver;
+  // DDS Security: the `security:` section, else ROS 2's ROS_SECURITY_* variables (enclave
+  // /robot unless ROS_SECURITY_ENCLAVE_OVERRIDE names another).
+  dds::SecuritySettings security;
 };
 
 // Parses and validates. Throws DaemonConfigError with every problem found. `bus_overrides`

@@ -137,8 +137,11 @@ class ControlLoop {
 // the telemetry ring and transition log drained to spdlog, sd_notify WATCHDOG=1 while the
 // control loop's heartbeat advances. Returns when shared.stopped.
 // With a non-empty record_dir it also writes the telemetry CSVs (TelemetryRecorder).
+// `security`: the participant's DDS Security (planSecurity of config.security, decided before the
+// threads start so that a refusal stops the daemon at once).
 void runIoThread(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared,
-                 TransitionLog& transitions, const std::string& record_dir = {});
+                 TransitionLog& transitions, const dds::SecurityPlan& security = {},
+                 const std::string& record_dir = {});
 
 // Applies SCHED_FIFO priority, CPU affinity to the calling thread; returns what failed ("" when
 // everything applied).

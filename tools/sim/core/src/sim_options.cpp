@@ -28,6 +28,10 @@ options:
   --bus NAME=SPEC     put bus NAME on SPEC instead (e.g. FL=udp://127.0.0.1:47000); repeatable
   --mesh-path DIR     look for package://PKG/rest meshes as DIR/PKG/rest or DIR/rest, before
                       the config's robot.mesh_search_path; repeatable
+  --keystore DIR      DDS Security keystore (tools/keys/quadmpc-keys); default: ROS 2's
+                      ROS_SECURITY_KEYSTORE when ROS_SECURITY_ENABLE=true
+  --enclave NAME      the enclave to publish the IMU as (default /robot). A scenario that
+                      sends commands needs an enclave allowed to (role operator)
   --help              this text
 
 Stops cleanly on SIGINT and SIGTERM. Exit status: 0 done, 1 error, 2 bad command line.
@@ -84,6 +88,10 @@ SimOptions parse_sim_options(const std::vector<std::string>& args) {
       options.bus_overrides.push_back(spec);
     } else if (arg == "--mesh-path") {
       options.mesh_paths.push_back(value());
+    } else if (arg == "--keystore") {
+      options.keystore = value();
+    } else if (arg == "--enclave") {
+      options.enclave = value();
     } else {
       throw UsageError("unknown argument '" + arg + "'");
     }

@@ -90,10 +90,15 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   Simulation sim(config, [](const std::string& warning) {
     std::fprintf(stderr, "quadmpc-sim: warning: %s\n", warning.c_str());
   });
-  const dds::Participant participant(dds::ros_domain_id_from_environment());
+  const dds::Participant participant(
+      dds::ros_domain_id_from_environment(),
+      dds::planSecurity(dds::securityFromCommandLine(options.keystore, options.enclave, "/robot")));
   ImuPublisher imu(participant, config.robot.imu_link);
   GroundTruthPublisher truth(participant, sim.base_link(), config.robot.feet);
-  DdsCommandSink commands(participant);
+  // Command writers only for a scenario: under DDS Security the robot's enclave may not publish
+  // commands, and the simulator needs them only to replay a scenario's.
+  std::optional<DdsCommandSink> commands;
+  if (scenario) commands.emplace(participant);
 
   std::unique_ptr<GroundTruthCsv> csv;
   // The wall clock of simulated time: a row at the start and after each pause, so tools can map
@@ -152,7 +157,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   while (!stop.load()) {
     if (limit && sim.time() + 1e-9 >= *limit) break;
     sim.serve_buses();
-    if (scenario && !scenario->advance(sim, &commands, frames.get())) break;
+    if (scenario && !scenario->advance(sim, &*commands, frames.get())) break;
     const double t = sim.time();
     const StepOutputs out = sim.step();
     const std::int64_t stamp = epoch_ns + static_cast<std::int64_t>(std::llround(t * 1e9));

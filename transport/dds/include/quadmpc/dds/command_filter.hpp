@@ -30,6 +30,10 @@ class CommandFilter {
   // engage: latch the e-stop; !engage: clear it. E-stop requests are never rejected.
   void on_estop(bool engage, std::int64_t now_ns);
 
+  // A command refused before validation (by the command lease): counted and kept as the last
+  // rejection like any other, but not logged here; the caller rate-limits its own log line.
+  void count_refusal(std::string_view what, std::string reason);
+
   const CommandSnapshot& snapshot() const noexcept { return snapshot_; }
   std::uint32_t rejected() const noexcept { return snapshot_.rejected; }
   // Why the most recent rejection happened (empty before the first one).

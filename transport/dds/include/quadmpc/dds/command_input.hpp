@@ -1,14 +1,19 @@
 #pragma once
 // The daemon's command inputs over DDS: readers for rt/cmd_vel, rt/quadmpc/gait_cmd and
-// rt/quadmpc/estop, drained into a CommandFilter. Runs on the non-real-time I/O thread; the
-// daemon copies filter.snapshot() into its own mailbox for the solver and control threads.
+// rt/quadmpc/estop, drained into a CommandFilter. Gait and velocity commands pass the
+// CommandLease first (one commanding participant at a time); the e-stop always goes through. Runs
+// on the non-real-time I/O thread; the daemon copies filter.snapshot() into its own mailbox for the
+// solver and control threads.
 #include <quadmpc/dds/command_filter.hpp>
+#include <quadmpc/dds/command_lease.hpp>
 #include <quadmpc/dds/messages.hpp>
 #include <quadmpc/dds/reader.hpp>
 #include <quadmpc/dds/waitset.hpp>
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
+#include <string_view>
 
 namespace quadmpc::dds {
 
@@ -24,8 +29,20 @@ class CommandInput {
   // Makes `waitset` wake when any command topic has data.
   void attach(WaitSet& waitset, std::intptr_t token);
 
+  const CommandLease& lease() const noexcept { return lease_; }
+
  private:
+  // Whether the writer of a sample may command now (the lease), counting and logging a refusal.
+  bool admitted(dds_entity_t reader, dds_instance_handle_t writer, std::string_view what,
+                std::int64_t now_ns);
+  ParticipantGuid participantOf(dds_entity_t reader, dds_instance_handle_t writer);
+  bool present(const ParticipantGuid& who);
+
   CommandFilter& filter_;
+  CommandLease lease_;
+  std::map<dds_instance_handle_t, ParticipantGuid> writers_;  // writer -> its participant
+  std::int64_t last_refusal_log_ns_ = 0;
+  std::uint32_t refusals_unlogged_ = 0;
   Topic<msg::Twist> cmd_vel_topic_;
   Topic<msg::GaitCommand> gait_topic_;
   Topic<msg::EStop> estop_topic_;

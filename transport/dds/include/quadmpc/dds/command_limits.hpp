@@ -19,6 +19,9 @@ struct CommandLimits {
   double velocity_timeout_s = 0.5;
   // Length of the ramp to zero after the timeout (0: stop at once).
   double velocity_decay_s = 0.0;
+  // How long a commanding participant keeps the right to command after its last gait or
+  // velocity command (CommandLease); others are refused meanwhile. 0: no arbitration.
+  double command_lease_s = 1.0;
 };
 
 }  // namespace quadmpc::dds

@@ -25,6 +25,8 @@ class Qos {
   Qos& transient_local();
 
   const dds_qos_t* get() const noexcept { return qos_; }
+  // For the settings this builder has no method for (participant properties).
+  dds_qos_t* raw() noexcept { return qos_; }
 
   // Reliable, keep-last 1, volatile: what `ros2 topic pub` offers by default.
   static Qos command();

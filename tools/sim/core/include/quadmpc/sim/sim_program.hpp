@@ -28,6 +28,9 @@ struct SimOptions {
   std::optional<std::string> out_dir;
   std::vector<std::string> bus_overrides;  // NAME=SPEC
   std::vector<std::string> mesh_paths;     // --mesh-path DIR, searched before the config's
+  // DDS Security (--keystore, --enclave), else ROS 2's ROS_SECURITY_* variables; the
+  // simulator stands in for the robot's IMU, so its enclave defaults to /robot.
+  std::string keystore, enclave;
   bool help = false;
 };
 
