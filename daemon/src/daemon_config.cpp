@@ -646,8 +646,8 @@ DaemonConfig loadDaemonConfig(const std::string& path,
   }
 
   static const std::set<std::string> sections = {
-      "buses",    "motors", "robot",     "simulator", "control",   "imu",   "safety",
-      "commands", "gaits",  "estimator", "threads",   "telemetry", "solver",   "security"};
+      "buses",    "motors", "robot",     "simulator", "control",   "imu",    "safety",
+      "commands", "gaits",  "estimator", "threads",   "telemetry", "solver", "security"};
   for (const auto& kv : root) {
     const auto name = kv.first.as<std::string>();
     if (!sections.count(name)) errors.push_back(fmt::format("{}: {}: unknown section", path, name));

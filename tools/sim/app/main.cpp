@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
                  s.wall_time_s > 0 ? s.sim_time_s / s.wall_time_s : 0.0, s.late_steps,
                  s.max_lateness_s * 1e3, s.pauses, s.paused_s);
   } catch (const quadmpc::dds::SecurityError& e) {
-    for (const auto& reason : e.reasons()) std::fprintf(stderr, "quadmpc-sim: %s\n", reason.c_str());
+    for (const auto& reason : e.reasons())
+      std::fprintf(stderr, "quadmpc-sim: %s\n", reason.c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "quadmpc-sim: %s\n", e.what());

@@ -17,7 +17,6 @@
 #include "quadmpc/daemon/control_core.hpp"
 #include "quadmpc/dds/command_limits.hpp"
 #include "quadmpc/dds/security.hpp"
-#include "quadmpc/dds/security.hpp"
 #include "quadmpc/dynamics/model.hpp"
 
 namespace quadmpc::daemon {
