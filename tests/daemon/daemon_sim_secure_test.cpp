@@ -2,7 +2,7 @@
 // every one of them takes its enclave from ROS 2's variables (the robot's for the daemon and
 // the simulator, the operator's for quadmpc-ctl, the observer's for this test's readers), and
 // the robot stands and trots as it does without security. A participant without a certificate
-// finds no daemon to command.
+// finds no daemon to command; the estop role damps it, an observer cannot.
 #include <signal.h>
 #include <stdlib.h>
 
@@ -21,8 +21,10 @@ using namespace std::chrono_literals;
 class DaemonWithSimSecured : public quadmpc::test::DaemonSimSession {
  protected:
   void SetUp() override {
-    for (const auto& [name, role] :
-         {std::pair{"/robot", "robot"}, {"/operator", "operator"}, {"/observer", "observer"}})
+    for (const auto& [name, role] : {std::pair{"/robot", "robot"},
+                                     {"/operator", "operator"},
+                                     {"/observer", "observer"},
+                                     {"/estop", "estop"}})
       keys_.addEnclave(name, role);
     // Cyclone's access control takes domain ids up to 230; the test runs alone (SERIAL), and
     // tests/sim's 201..230 never run beside it.
@@ -71,6 +73,14 @@ TEST_F(DaemonWithSimSecured, StandsAndTrotsAsWithoutSecurity) {
   EXPECT_LT(std::abs(m.v_forward - 0.4), 0.04);
   EXPECT_GT(std::min(means(settle).z_min, m.z_min), 0.2);  // no fall
   EXPECT_EQ(fault_mask_, 0u) << reasons_;
+
+  // The e-stop: an observer may not send it; the estop role damps the robot at once.
+  EXPECT_EQ(ctl({"estop", "--enclave", "/observer", "--wait", "3"}), 1);
+  waitFor([&] { return mode_ == kModeFault; }, 1s);
+  EXPECT_NE(mode_, kModeFault) << "an observer's e-stop was obeyed";
+  ASSERT_EQ(ctl({"estop", "--enclave", "/estop", "--reason", "secured"}), 0);
+  EXPECT_TRUE(waitFor([&] { return mode_ == kModeFault; }, 10s)) << logs(*sim, *daemon);
+  EXPECT_NE(reasons_.find("estop"), std::string::npos) << reasons_;
 }
 
 }  // namespace
