@@ -30,7 +30,8 @@ add_library(quadmpc_daemon_app STATIC
   src/io_thread.cpp
   src/mpc_planner.cpp
   src/solver_thread.cpp
-  src/telemetry_recorder.cpp)
+  src/telemetry_recorder.cpp
+  src/viewer_publisher.cpp)
 target_include_directories(quadmpc_daemon_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadmpc_daemon_app
   PUBLIC quadmpc_daemon_core quadmpc::solver quadmpc::can quadmpc::dds

@@ -167,6 +167,10 @@ telemetry:
   joint_states_rate_hz: 200   # 100..1000, rt/joint_states
   status_rate_hz: 20          # 1..1000, rt/quadmpc/status
   odometry_rate_hz: 100       # 1..1000, rt/odom
+  tf_rate_hz: 50              # 1..1000, rt/tf: odom -> root link, root link -> every link
+  plan_rate_hz: 10            # 0..100, the plan for viewers: rt/quadmpc/plan (quadmpc_msgs/Plan),
+                              # rt/quadmpc/plan/path (nav_msgs/Path), rt/quadmpc/plan/markers
+                              # (visualization_msgs/MarkerArray); 0: not published
   dds_domain: -1              # -1: ROS_DOMAIN_ID (default 0); else 0..232
 
 # DDS Security (tools/keys/README.md). Without this section ROS 2's ROS_SECURITY_* variables

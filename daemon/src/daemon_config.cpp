@@ -394,6 +394,8 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("joint_states_rate_hz", c.telemetry.joint_states_rate_hz, 100.0, 1000.0);
     s.number("status_rate_hz", c.telemetry.status_rate_hz, 1.0, 1000.0);
     s.number("odometry_rate_hz", c.telemetry.odometry_rate_hz, 1.0, 1000.0);
+    s.number("tf_rate_hz", c.telemetry.tf_rate_hz, 1.0, 1000.0);
+    s.number("plan_rate_hz", c.telemetry.plan_rate_hz, 0.0, 100.0);
     s.integer("dds_domain", c.telemetry.dds_domain, -1, 232);
     s.rejectUnknown();
   }

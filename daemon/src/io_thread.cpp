@@ -10,6 +10,7 @@
 
 #include "quadmpc/daemon/daemon_runtime.hpp"
 #include "quadmpc/daemon/telemetry_recorder.hpp"
+#include "quadmpc/daemon/viewer_publisher.hpp"
 #include "quadmpc/dds/command_filter.hpp"
 #include "quadmpc/dds/command_input.hpp"
 #include "quadmpc/dds/imu_input.hpp"
@@ -122,7 +123,8 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   dds::ImuInput imu(participant);
   dds::StatusWriter status(participant);
   dds::JointStateWriter joints(participant, model.joint_names);
-  dds::OdometryWriter odom(participant, "odom", "base_link");
+  ViewerPublisher viewer(participant, config, model);
+  dds::OdometryWriter odom(participant, "odom", viewer.baseFrame());
   shared.commands.publish(filter.snapshot());
   shared.solver_commands.publish(filter.snapshot());
   shared.io_ready.store(true);
@@ -137,7 +139,8 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   const std::int64_t joint_period = period(config.telemetry.joint_states_rate_hz);
   const std::int64_t status_period = period(config.telemetry.status_rate_hz);
   const std::int64_t odom_period = period(config.telemetry.odometry_rate_hz);
-  std::int64_t next_joint = 0, next_status = 0, next_odom = 0, next_watchdog = 0;
+  const std::int64_t tf_period = period(config.telemetry.tf_rate_hz);
+  std::int64_t next_joint = 0, next_status = 0, next_odom = 0, next_watchdog = 0, next_tf = 0;
   std::int64_t last_imu = dds::monotonic_now_ns();
   bool imu_missing_logged = false;
   std::uint64_t last_heartbeat = 0;
@@ -257,6 +260,11 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       odom.publish(o);
       next_odom = now + odom_period;
     }
+    if (have_record && now >= next_tf) {
+      viewer.publishTransforms(latest);
+      next_tf = now + tf_period;
+    }
+    if (const PlanPreview* plan = shared.plan_preview.read()) viewer.publishPlan(*plan);
     if (now >= next_status) {
       report.stamp_ns = now;
       report.mode = statusMode(control.state, faults);

@@ -55,6 +55,11 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
   std::uint64_t last_tick = 0;
   SolverPacing pacing(config.solver.rate_hz, config.solver.max_duty_cycle, monotonicNowNs());
   std::uint64_t rested = 0;  // solves the duty-cycle limit delayed (the I/O thread logs them)
+  const std::int64_t preview_period_ns =
+      config.telemetry.plan_rate_hz > 0.0
+          ? static_cast<std::int64_t>(1e9 / config.telemetry.plan_rate_hz)
+          : 0;
+  std::int64_t last_preview_ns = 0;
   while (!shared.stop.load(std::memory_order_relaxed)) {
     bool delayed = false;
     sleepUntilNs(pacing.next(monotonicNowNs(), delayed));
@@ -81,6 +86,12 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     // A NaN or Inf never reaches the control thread. The flag says whether the latest solve
     // failed: while the MPC drives, the safety machine damps on it (and stays in DAMPING);
     // during the stand-up it holds the handover back until a solve succeeds again.
+    // The viewers' copy first: after publish() the slot belongs to the handoff again.
+    if (ok && preview_period_ns > 0 && started - last_preview_ns >= preview_period_ns) {
+      shared.plan_preview.writeSlot().copyFrom(slot);
+      shared.plan_preview.publish();
+      last_preview_ns = started;
+    }
     if (ok) shared.policy.handoff.publish();
     shared.policy.solver_failure.store(!ok);
     r.seq = st.seq;

@@ -63,4 +63,10 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
     SOURCES daemon_sim_secure_test.cpp ${PROJECT_SOURCE_DIR}/tests/security/support/keystore.cpp
     LABELS sim)
   target_include_directories(daemon_sim_secure_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/security)
+  # What RViz2 sees, read with the ROS 2 reference types of tests/dds (ros2_reference.idl).
+  quadmpc_add_daemon_sim_test(daemon_sim_viewer_test
+    SOURCES daemon_sim_viewer_test.cpp $<TARGET_OBJECTS:quadmpc_test_ros2_reference>
+    LABELS sim)
+  target_include_directories(daemon_sim_viewer_test PRIVATE ${CMAKE_BINARY_DIR}/tests/dds)
+  add_dependencies(daemon_sim_viewer_test quadmpc_test_ros2_reference_idl_generate)
 endif()

@@ -20,6 +20,7 @@ quadmpc_add_library(dds
     src/security/xml_scan.cpp
     src/status_writer.cpp
     src/telemetry_writers.cpp
+    src/viewer_writers.cpp
     src/waitset.cpp
     $<TARGET_OBJECTS:quadmpc_dds_idl_objects>
   PUBLIC_LIBS CycloneDDS::ddsc

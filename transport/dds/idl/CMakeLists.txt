@@ -1,7 +1,7 @@
 # The ROS 2 compatible message types, compiled by Cyclone's idlc into C. Final extensibility
 # keeps the wire format plain XCDR1, which is what ROS 2's rmw_cyclonedds_cpp speaks.
 set(idl_files builtin_interfaces.idl std_msgs.idl geometry_msgs.idl sensor_msgs.idl
-  nav_msgs.idl quadmpc_msgs.idl)
+  nav_msgs.idl tf2_msgs.idl visualization_msgs.idl quadmpc_msgs.idl)
 idlc_generate(TARGET quadmpc_dds_idl FILES ${idl_files} DEFAULT_EXTENSIBILITY final)
 
 # The generated C is compiled on its own, without the project's warning flags (it is not ours).

@@ -47,6 +47,16 @@ Qos Qos::command() {
   qos.reliable().keep_last(1).volatile_durability();
   return qos;
 }
+Qos Qos::viewer() {
+  Qos qos;
+  qos.reliable().keep_last(1).volatile_durability();
+  return qos;
+}
+Qos Qos::latched() {
+  Qos qos;
+  qos.reliable().keep_last(1).transient_local();
+  return qos;
+}
 Qos Qos::telemetry(std::int32_t depth) {
   Qos qos;
   qos.best_effort().keep_last(depth).volatile_durability();

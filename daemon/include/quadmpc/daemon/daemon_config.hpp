@@ -157,7 +157,9 @@ struct TelemetryConfig {
   double joint_states_rate_hz = 200.0;
   double status_rate_hz = 20.0;
   double odometry_rate_hz = 100.0;
-  int dds_domain = -1;  // -1: ROS_DOMAIN_ID (default 0)
+  double tf_rate_hz = 50.0;  // rt/tf: odom → base and base → every link
+  double plan_rate_hz = 10.0;  // the plan for viewers (rt/quadmpc/plan, …/path, …/markers); 0: off
+  int dds_domain = -1;         // -1: ROS_DOMAIN_ID (default 0)
 };
 
 struct SolverWeights {

@@ -13,6 +13,7 @@
 #include "quadmpc/daemon/control_core.hpp"
 #include "quadmpc/daemon/daemon_config.hpp"
 #include "quadmpc/daemon/estimate_mailbox.hpp"
+#include "quadmpc/daemon/plan_preview.hpp"
 #include "quadmpc/daemon/solver_thread.hpp"
 #include "quadmpc/daemon/triple_buffer.hpp"
 #include "quadmpc/dds/commands.hpp"
@@ -67,6 +68,7 @@ struct SharedState {
   TripleBuffer<dds::CommandSnapshot> solver_commands;  // I/O → solver
   EstimateMailbox estimates;                           // control → solver
   SolveRing solves;                                    // solver → I/O
+  TripleBuffer<PlanPreview> plan_preview;              // solver → I/O, for the viewers
   TelemetryRing telemetry;
   TripleBuffer<ControlSnapshot> control_status;
   std::atomic<std::uint64_t> heartbeat{0};  // bumps every control tick

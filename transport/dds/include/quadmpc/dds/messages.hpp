@@ -7,6 +7,8 @@
 #include <quadmpc_msgs.h>
 #include <sensor_msgs.h>
 #include <std_msgs.h>
+#include <tf2_msgs.h>
+#include <visualization_msgs.h>
 
 namespace quadmpc::dds {
 
@@ -30,6 +32,15 @@ using BusStatus = quadmpc_msgs_msg_dds__BusStatus_;
 using Status = quadmpc_msgs_msg_dds__Status_;
 using Plan = quadmpc_msgs_msg_dds__Plan_;
 using GroundTruth = quadmpc_msgs_msg_dds__GroundTruth_;  // quadmpc-sim's ground truth
+// For RViz2: the robot's URDF, the transforms, the plan as a path and as markers.
+using String = std_msgs_msg_dds__String_;
+using ColorRGBA = std_msgs_msg_dds__ColorRGBA_;
+using PoseStamped = geometry_msgs_msg_dds__PoseStamped_;
+using TransformStamped = geometry_msgs_msg_dds__TransformStamped_;
+using TFMessage = tf2_msgs_msg_dds__TFMessage_;
+using Path = nav_msgs_msg_dds__Path_;
+using Marker = visualization_msgs_msg_dds__Marker_;
+using MarkerArray = visualization_msgs_msg_dds__MarkerArray_;
 }  // namespace msg
 
 // Specialised below for every type that can be a topic's type.
@@ -55,6 +66,12 @@ QUADMPC_DDS_MESSAGE(msg::Status, quadmpc_msgs_msg_dds__Status__desc, "quadmpc_ms
 QUADMPC_DDS_MESSAGE(msg::Plan, quadmpc_msgs_msg_dds__Plan__desc, "quadmpc_msgs/msg/Plan");
 QUADMPC_DDS_MESSAGE(msg::GroundTruth, quadmpc_msgs_msg_dds__GroundTruth__desc,
                     "quadmpc_msgs/msg/GroundTruth");
+
+QUADMPC_DDS_MESSAGE(msg::String, std_msgs_msg_dds__String__desc, "std_msgs/msg/String");
+QUADMPC_DDS_MESSAGE(msg::TFMessage, tf2_msgs_msg_dds__TFMessage__desc, "tf2_msgs/msg/TFMessage");
+QUADMPC_DDS_MESSAGE(msg::Path, nav_msgs_msg_dds__Path__desc, "nav_msgs/msg/Path");
+QUADMPC_DDS_MESSAGE(msg::MarkerArray, visualization_msgs_msg_dds__MarkerArray__desc,
+                    "visualization_msgs/msg/MarkerArray");
 
 #undef QUADMPC_DDS_MESSAGE
 

@@ -32,6 +32,13 @@ class Qos {
   static Qos command();
   // Best effort, keep-last `depth`, volatile: ROS 2's "sensor data" profile.
   static Qos telemetry(std::int32_t depth = 1);
+  // Reliable, keep-last 1, volatile: what RViz2's displays and tf2 listeners ask for by
+  // default. A reliable writer also serves best-effort readers; with keep-last 1 it never waits
+  // for a slow one.
+  static Qos viewer();
+  // Reliable, keep-last 1, transient local: the newest sample waits for readers that join later
+  // (/robot_description, as robot_state_publisher offers it).
+  static Qos latched();
 
  private:
   dds_qos_t* qos_;

@@ -13,5 +13,10 @@ inline constexpr const char* kJointStates = "rt/joint_states";
 inline constexpr const char* kOdometry = "rt/odom";
 inline constexpr const char* kStatus = "rt/quadmpc/status";
 inline constexpr const char* kPlan = "rt/quadmpc/plan";
+// For RViz2 (viewer_writers.hpp): the URDF, the transforms, the plan as a path and markers.
+inline constexpr const char* kRobotDescription = "rt/robot_description";
+inline constexpr const char* kTf = "rt/tf";
+inline constexpr const char* kPlanPath = "rt/quadmpc/plan/path";
+inline constexpr const char* kPlanMarkers = "rt/quadmpc/plan/markers";
 
 }  // namespace quadmpc::dds::topics
