@@ -153,7 +153,8 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   std::array<double, kNumJoints> q{}, dq{}, tau{};
   SolveStats solves;
   std::uint64_t solves_dropped_logged = 0;
-  std::uint64_t rested_logged = 0;  // the solver's duty-cycle delays last logged
+  std::uint64_t rested_logged = 0;    // the solver's duty-cycle delays last logged
+  std::uint64_t plans_published = 0;  // plan previews taken and published
   std::unique_ptr<TelemetryRecorder> recorder;
   if (!record_dir.empty()) {
     recorder = std::make_unique<TelemetryRecorder>(record_dir);
@@ -264,7 +265,12 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       viewer.publishTransforms(latest);
       next_tf = now + tf_period;
     }
-    if (const PlanPreview* plan = shared.plan_preview.read()) viewer.publishPlan(*plan);
+    // read() returns the newest plan every time; publish each one once.
+    if (const PlanPreview* plan = shared.plan_preview.read();
+        plan != nullptr && shared.plan_preview.taken() != plans_published) {
+      plans_published = shared.plan_preview.taken();
+      viewer.publishPlan(*plan);
+    }
     if (now >= next_status) {
       report.stamp_ns = now;
       report.mode = statusMode(control.state, faults);

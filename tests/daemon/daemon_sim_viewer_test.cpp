@@ -193,6 +193,22 @@ TEST_F(DaemonWithSimViewer, RvizTopicsAgreeWithTheSimulatorsGroundTruth) {
   EXPECT_EQ(marker_count, 6) << "base path, four feet, footholds";
   ASSERT_EQ(footholds.size(), 4u) << "standing: the four stance feet";
   for (const auto& f : footholds) EXPECT_NEAR(f.z(), 0.0, 0.04) << "a foothold off the floor";
+
+  // Rates over 3 s (config/q12.yaml: tf 50 Hz, plan 10 Hz by default).
+  int tf_messages = 0, path_messages = 0, marker_messages = 0;
+  waitFor(
+      [&] {
+        tf_messages += tf.takeEach<RefTf>([](const RefTf&) {});
+        path_messages += path.takeEach<RefPath>([](const RefPath&) {});
+        marker_messages += markers.takeEach<RefMarkers>([](const RefMarkers&) {});
+        return false;
+      },
+      3s);
+  std::printf("rates: /tf %.1f Hz, /quadmpc/plan/path %.1f Hz, /quadmpc/plan/markers %.1f Hz\n",
+              tf_messages / 3.0, path_messages / 3.0, marker_messages / 3.0);
+  EXPECT_GT(tf_messages, 3 * 25) << "/tf below half its 50 Hz";
+  EXPECT_GT(path_messages, 3 * 5) << "the plan below half its 10 Hz";
+  EXPECT_LT(path_messages, 3 * 15) << "the plan above its 10 Hz";
   std::printf(
       "/tf: %zu transforms, trunk z %.4f (truth %.4f); FL foot on the true trunk z %.4f; plan: "
       "%zu poses, first z %.4f, %zu footholds, first z %.4f\n",
