@@ -60,13 +60,16 @@ TEST_F(CommandFilterTest, NonFiniteInAnyTwistComponentIsRejectedWithOneLogLine) 
   ASSERT_TRUE(filter.on_velocity(twist(0.1, 0.2, 0.3), 5));
   const char* names[6] = {"linear.x",  "linear.y",  "linear.z",
                           "angular.x", "angular.y", "angular.z"};
+  // A second apart, so that the log's rate limit (10 lines a second) lets every line through.
+  std::int64_t now = 0;
   for (int component = 0; component < 6; ++component) {
     for (double bad : {kNaN, kInf, -kInf}) {
       TwistRequest t = twist(0.0, 0.0, 0.0);
       (component < 3 ? t.linear[component] : t.angular[component - 3]) = bad;
       const std::size_t lines_before = log_.size();
       const std::uint32_t rejected_before = filter.rejected();
-      EXPECT_FALSE(filter.on_velocity(t, 99));
+      now += 1'000'000'000;
+      EXPECT_FALSE(filter.on_velocity(t, now));
       EXPECT_EQ(log_.size(), lines_before + 1);
       EXPECT_EQ(filter.rejected(), rejected_before + 1);
       EXPECT_NE(log_.back().find(names[component]), std::string::npos) << log_.back();
@@ -200,6 +203,40 @@ TEST_F(CommandFilterTest, InconsistentLimitsAreRefused) {
   GaitParameters too_low;
   too_low.body_height = 0.05;
   EXPECT_THROW(CommandFilter(CommandLimits{}, too_low), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadmpc::dds
+
+namespace quadmpc::dds {
+namespace {
+
+TEST_F(CommandFilterTest, AFloodOfBadCommandsIsCountedButLoggedTenLinesASecond) {
+  CommandFilter filter = make();
+  ASSERT_TRUE(filter.on_velocity(twist(0.2, 0.0, 0.0), 0));
+  // 10 kHz of NaN for one second.
+  for (int i = 0; i < 10'000; ++i) filter.on_velocity(twist(kNaN, 0.0, 0.0), 100'000LL * i);
+  EXPECT_EQ(filter.rejected(), 10'000u);
+  EXPECT_EQ(log_.size(), 10u);
+  EXPECT_EQ(filter.snapshot().velocity.vx, 0.2);  // still the last good command
+  // The next second's first line says how many were left out.
+  filter.on_velocity(twist(kNaN, 0.0, 0.0), 1'500'000'000LL);
+  ASSERT_EQ(log_.size(), 11u);
+  EXPECT_NE(log_.back().find("9990 not logged"), std::string::npos) << log_.back();
+  EXPECT_NE(log_.back().find("10001 rejected so far"), std::string::npos) << log_.back();
+}
+
+TEST(LogRateLimiter, AllowsABurstPerWindowAndReportsWhatItHeldBack) {
+  LogRateLimiter limit(2, 1000);
+  std::uint64_t held = 0;
+  EXPECT_TRUE(limit.allow(0, held));
+  EXPECT_TRUE(limit.allow(1, held));
+  EXPECT_FALSE(limit.allow(2, held));
+  EXPECT_FALSE(limit.allow(999, held));
+  EXPECT_TRUE(limit.allow(1000, held));
+  EXPECT_EQ(held, 2u);
+  EXPECT_TRUE(limit.allow(1001, held));
+  EXPECT_EQ(held, 0u);
 }
 
 }  // namespace

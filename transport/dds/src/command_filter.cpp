@@ -110,7 +110,7 @@ std::optional<std::string> CommandFilter::check_gait(const GaitRequest& r) const
 
 bool CommandFilter::on_velocity(const TwistRequest& request, std::int64_t now_ns) {
   if (auto bad = check_velocity(request)) {
-    reject("cmd_vel", std::move(*bad));
+    reject("cmd_vel", std::move(*bad), now_ns);
     return false;
   }
   snapshot_.velocity = request.velocity();
@@ -129,7 +129,7 @@ bool CommandFilter::on_gait(const GaitRequest& raw, std::int64_t now_ns) {
   if (request.step_height == 0.0) request.step_height = initial_.step_height;
   if (request.body_height == 0.0) request.body_height = initial_.body_height;
   if (auto bad = check_gait(request)) {
-    reject("gait_cmd", std::move(*bad));
+    reject("gait_cmd", std::move(*bad), now_ns);
     return false;
   }
   snapshot_.gait.mode = static_cast<Mode>(request.mode);
@@ -159,10 +159,14 @@ void CommandFilter::count_refusal(std::string_view what, std::string reason) {
   last_rejection_ = fmt::format("{}: {}", what, reason);
 }
 
-void CommandFilter::reject(std::string_view what, std::string reason) {
+void CommandFilter::reject(std::string_view what, std::string reason, std::int64_t now_ns) {
   ++snapshot_.rejected;
-  sink_(fmt::format("rejected {}: {} (previous command stays in force; {} rejected so far)", what,
-                    reason, snapshot_.rejected));
+  std::uint64_t held_back = 0;
+  if (log_limit_.allow(now_ns, held_back)) {
+    sink_(fmt::format("rejected {}: {} (previous command stays in force; {} rejected so far{})",
+                      what, reason, snapshot_.rejected,
+                      held_back > 0 ? fmt::format(", {} not logged", held_back) : ""));
+  }
   last_rejection_ = fmt::format("{}: {}", what, reason);
 }
 

@@ -68,14 +68,11 @@ bool CommandInput::admitted(dds_entity_t reader, dds_instance_handle_t writer,
       fmt::format("participant {} holds the command lease (renewed {:.2f} s ago); {} refused",
                   to_string(*lease_.holder()), lease_.renewed_ago_s(now_ns), to_string(who));
   filter_.count_refusal(what, reason);
-  // A contender that keeps publishing must not flood the log: a line a second, with a count.
-  ++refusals_unlogged_;
-  if (now_ns - last_refusal_log_ns_ >= 1'000'000'000) {
-    spdlog::warn("refused {} command(s) in the last second: {} (latest on {})", refusals_unlogged_,
-                 reason, what);
-    refusals_unlogged_ = 0;
-    last_refusal_log_ns_ = now_ns;
-  }
+  std::uint64_t held_back = 0;
+  if (refusal_log_.allow(now_ns, held_back))
+    spdlog::warn(
+        "refused {}: {}{}", what, reason,
+        held_back > 0 ? fmt::format(" ({} more refused since the last line)", held_back) : "");
   return false;
 }
 

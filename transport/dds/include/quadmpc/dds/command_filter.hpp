@@ -3,9 +3,11 @@
 // tested directly; CommandInput feeds it from the DDS readers.
 //
 // A request with a NaN, an infinity or a value beyond CommandLimits is rejected whole: one log
-// line, the rejection counter goes up, and the previous command stays in force.
+// line (at most 10 a second: a flood is counted, not logged line by line), the rejection
+// counter goes up, and the previous command stays in force.
 #include <quadmpc/dds/command_limits.hpp>
 #include <quadmpc/dds/commands.hpp>
+#include <quadmpc/dds/log_rate_limiter.hpp>
 
 #include <cstdint>
 #include <functional>
@@ -46,12 +48,13 @@ class CommandFilter {
 
  private:
   GaitParameters initial_;  // what a 0 in a gait command stands for
-  void reject(std::string_view what, std::string reason);
+  void reject(std::string_view what, std::string reason, std::int64_t now_ns);
 
   CommandLimits limits_;
   LogSink sink_;
   CommandSnapshot snapshot_;
   std::string last_rejection_;
+  LogRateLimiter log_limit_;
 };
 
 }  // namespace quadmpc::dds

@@ -41,8 +41,7 @@ class CommandInput {
   CommandFilter& filter_;
   CommandLease lease_;
   std::map<dds_instance_handle_t, ParticipantGuid> writers_;  // writer -> its participant
-  std::int64_t last_refusal_log_ns_ = 0;
-  std::uint32_t refusals_unlogged_ = 0;
+  LogRateLimiter refusal_log_{1};  // a contender that keeps publishing: a line a second
   Topic<msg::Twist> cmd_vel_topic_;
   Topic<msg::GaitCommand> gait_topic_;
   Topic<msg::EStop> estop_topic_;
