@@ -62,6 +62,7 @@ class SimProgram : public ::testing::Test {
     std::string line;
     std::getline(in, line);
     EXPECT_EQ(line.substr(0, line.find(",FL_foot_fx")), kGroundTruthCsvHeader);
+    EXPECT_NE(line.find(",RR_foot_fz,q_FL_hip_joint,q_FL_thigh_joint,"), std::string::npos) << line;
     std::vector<std::vector<double>> rows;
     while (std::getline(in, line)) {
       std::vector<double> row;
@@ -72,7 +73,7 @@ class SimProgram : public ::testing::Test {
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
-      EXPECT_EQ(row.size(), 14u + 3 * 4) << line;
+      EXPECT_EQ(row.size(), 14u + 3 * 4 + 12) << line;  // 4 feet's forces, 12 joint angles
       rows.push_back(row);
     }
     return rows;
@@ -391,6 +392,7 @@ TEST_F(SimProgram, StopsCleanlyOnSigint) {
   ASSERT_EQ(sim.wait(10s), 0);
   const auto rows = csv_rows();  // every row complete
   EXPECT_GT(rows.size(), 50u);
+  EXPECT_NEAR(rows.front()[14 + 12 + 1], 0.9, 1e-6);  // q_FL_thigh_joint at the standing pose
 }
 
 TEST_F(SimProgram, BadConfigIsAClearErrorWithExitStatusOne) {

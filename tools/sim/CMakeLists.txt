@@ -10,6 +10,7 @@ add_subdirectory(mujoco)
 add_library(quadmpc_sim_core STATIC
   core/src/sim_config.cpp
   core/src/imu_model.cpp
+  core/src/sim_scene.cpp
   core/src/simulation.cpp
   core/src/scenario.cpp
   core/src/ground_truth_csv.cpp

@@ -5,13 +5,15 @@
 
 namespace quadmpc::sim {
 
-GroundTruthCsv::GroundTruthCsv(const std::string& path, const std::vector<std::string>& feet)
+GroundTruthCsv::GroundTruthCsv(const std::string& path, const std::vector<std::string>& feet,
+                               const std::vector<std::string>& joints)
     : out_(path) {
   if (!out_) throw std::runtime_error("cannot write '" + path + "'");
   out_ << kGroundTruthCsvHeader;
   for (const std::string& foot : feet) {
     out_ << ',' << foot << "_fx," << foot << "_fy," << foot << "_fz";
   }
+  for (const std::string& joint : joints) out_ << ",q_" << joint;
   out_ << '\n';
 }
 
@@ -26,6 +28,10 @@ void GroundTruthCsv::write(const GroundTruth& g) {
   out_ << line_;
   for (const Eigen::Vector3d& f : g.foot_forces) {
     std::snprintf(line_, sizeof line_, ",%.6g,%.6g,%.6g", f.x(), f.y(), f.z());
+    out_ << line_;
+  }
+  for (const double angle : g.joint_positions) {
+    std::snprintf(line_, sizeof line_, ",%.7g", angle);
     out_ << line_;
   }
   out_ << '\n';

@@ -102,8 +102,10 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   const std::int64_t epoch_realtime_ns = clock_ns(CLOCK_REALTIME);
   if (options.out_dir) {
     std::filesystem::create_directories(*options.out_dir);
-    csv =
-        std::make_unique<GroundTruthCsv>(*options.out_dir + "/ground_truth.csv", config.robot.feet);
+    std::vector<std::string> joints;
+    for (const can::MotorConfig& motor : config.motors.motors) joints.push_back(motor.joint);
+    csv = std::make_unique<GroundTruthCsv>(*options.out_dir + "/ground_truth.csv",
+                                           config.robot.feet, joints);
     sim.start_candump_logs(*options.out_dir, static_cast<double>(epoch_realtime_ns) * 1e-9);
     const std::string clock_path = *options.out_dir + "/sim_clock.csv";
     clock_csv.reset(std::fopen(clock_path.c_str(), "w"));

@@ -5,7 +5,7 @@
 
 #include "quadmpc/can/candump_log.hpp"
 #include "quadmpc/can/motor_catalog.hpp"
-#include "quadmpc/sim/mujoco/mjcf_scene.hpp"
+#include "quadmpc/sim/sim_scene.hpp"
 
 namespace quadmpc::sim {
 namespace {
@@ -40,23 +40,8 @@ std::string log_interface_name(const can::BusConfig& bus) {
 
 Simulation::Simulation(const SimConfig& config, const WarningSink& warn)
     : config_(config), imu_noise_(config.simulator.imu) {
-  SceneOptions scene;
-  scene.timestep = config_.simulator.timestep;
-  scene.armature = config_.robot.armature;
-  scene.ground_friction = config_.simulator.friction;
-  Terrain terrain;
-  try {
-    terrain = makeTerrain(config_.simulator.terrain);
-  } catch (const std::invalid_argument& e) {
-    throw SimConfigError(config_.path + ": simulator.terrain: " + e.what());
-  }
-  scene.terrain = terrain.boxes;
-  scene.torque_motors = true;
-  scene.feet = config_.robot.feet;
-  scene.foot_radius = config_.robot.foot_radius;
-  scene.mesh_search_path = config_.robot.mesh_search_path;
-  scene.warn = warn;
-  robot_ = load_mujoco_scene(config_.robot.urdf_path, BaseJoint::kFloating, scene);
+  const Terrain terrain = sim_terrain(config_);
+  robot_ = load_sim_scene(config_, terrain, warn);
   mjModel& m = *robot_.model;
   mjData& d = *robot_.data;
   const std::string& source = config_.path;
@@ -278,6 +263,9 @@ void Simulation::compute_ground_truth(GroundTruth& g) const {
   const double* v = d.qvel + robot_.base_dof;
   g.linear_velocity = Eigen::Vector3d(v[0], v[1], v[2]);
   g.angular_velocity = Eigen::Vector3d(v[3], v[4], v[5]);
+  g.joint_positions.resize(static_cast<Eigen::Index>(motors_.size()));
+  for (std::size_t i = 0; i < motors_.size(); ++i)
+    g.joint_positions[static_cast<Eigen::Index>(i)] = d.qpos[motors_[i].qpos];
   g.foot_forces.resize(foot_bodies_.size());
   for (Eigen::Vector3d& f : g.foot_forces) f.setZero();
   for (int c = 0; c < d.ncon; ++c) {

@@ -3,7 +3,8 @@
 // (header exactly t,x,y,z,qx,qy,qz,qw,vx,vy,vz,wx,wy,wz: time in s, base position in the world
 // frame, quaternion base -> world, linear velocity in the world frame, angular velocity in the
 // base frame), then three columns per foot: <foot>_fx,<foot>_fy,<foot>_fz, the ground's force
-// on the foot in the world frame (N).
+// on the foot in the world frame (N), then one column per motor: q_<joint>, the joint's true
+// angle (rad), which is what a video of the run poses the legs with.
 #include <fstream>
 #include <string>
 #include <vector>
@@ -17,7 +18,9 @@ inline constexpr const char* kGroundTruthCsvHeader = "t,x,y,z,qx,qy,qz,qw,vx,vy,
 class GroundTruthCsv {
  public:
   // Throws std::runtime_error when the file cannot be written.
-  GroundTruthCsv(const std::string& path, const std::vector<std::string>& feet);
+  // joints: the names of truth.joint_positions' entries, in order.
+  GroundTruthCsv(const std::string& path, const std::vector<std::string>& feet,
+                 const std::vector<std::string>& joints);
   void write(const GroundTruth& truth);
   void flush() { out_.flush(); }
 

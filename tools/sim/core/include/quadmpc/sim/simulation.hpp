@@ -39,6 +39,7 @@ struct GroundTruth {
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();        // world frame
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       // base frame
   std::vector<Eigen::Vector3d> foot_forces;  // ground on each foot, world frame, config order
+  Eigen::VectorXd joint_positions;           // rad, motor-table order (what a video poses)
 };
 
 // What a step produced at its start time (the rates of the simulator: section).
