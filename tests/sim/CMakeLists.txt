@@ -6,7 +6,7 @@ if(NOT TARGET quadmpc_sim_core)
 endif()
 
 quadmpc_add_gtest(sim_unit_test
-  SOURCES config_test.cpp scenario_test.cpp imu_model_test.cpp
+  SOURCES config_test.cpp scenario_test.cpp imu_model_test.cpp view_controls_test.cpp
   LIBS quadmpc_sim_core
   LABELS unit
   TIMEOUT 60)
@@ -28,3 +28,19 @@ target_include_directories(sim_program_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/
 target_compile_definitions(sim_program_test PRIVATE
   QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>")
 add_dependencies(sim_program_test quadmpc-sim)
+
+# The live view (quadmpc-sim --view) on a virtual display, Xvfb (label view; tools/test runs it
+# with the rest). Serial: its real-time check must not share the machine with other closed loops.
+find_package(X11)
+if(X11_FOUND)
+  quadmpc_add_gtest(sim_view_test
+    SOURCES view_test.cpp x11_display.cpp
+    LIBS quadmpc_sim_core X11::X11
+    LABELS view integration
+    SERIAL
+    TIMEOUT 120)
+  target_include_directories(sim_view_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/can)
+  target_compile_definitions(sim_view_test PRIVATE
+    QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>")
+  add_dependencies(sim_view_test quadmpc-sim)
+endif()

@@ -1,7 +1,8 @@
 #pragma once
 // quadmpc-sim as a separate process, for the integration tests: started with posix_spawn
-// (inheriting the environment, CYCLONEDDS_URI and ROS_DOMAIN_ID included), stopped with a
-// signal, killed if a test leaves it running.
+// (inheriting the environment, CYCLONEDDS_URI and ROS_DOMAIN_ID included; its stderr into a
+// file when asked), stopped with a signal, killed if a test leaves it running.
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -20,13 +21,19 @@ namespace quadmpc::sim::test {
 
 class SimProcess {
  public:
-  explicit SimProcess(std::vector<std::string> argv) {
+  explicit SimProcess(std::vector<std::string> argv, const std::string& stderr_path = {}) {
     std::vector<char*> args;
     for (std::string& arg : argv) args.push_back(arg.data());
     args.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0], nullptr, nullptr, args.data(), environ) != 0) {
-      throw std::runtime_error("cannot start " + argv[0]);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    if (!stderr_path.empty()) {
+      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(),
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
     }
+    const int failed = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (failed != 0) throw std::runtime_error("cannot start " + argv[0]);
   }
   ~SimProcess() {
     if (pid_ > 0) {

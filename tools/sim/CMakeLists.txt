@@ -17,6 +17,10 @@ add_library(quadmpc_sim_core STATIC
   core/src/sim_dds.cpp
   core/src/sim_options.cpp
   core/src/sim_program.cpp
+  core/src/robot_scene.cpp
+  core/src/caption.cpp
+  core/src/view_controls.cpp
+  core/src/live_view.cpp
   core/src/offscreen_renderer.cpp)
 target_include_directories(quadmpc_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(quadmpc_sim_core
@@ -33,6 +37,16 @@ if(OpenGL_EGL_FOUND AND PNG_FOUND)
   target_compile_definitions(quadmpc_sim_core PRIVATE QUADMPC_SIM_HAVE_RENDER)
 else()
   message(STATUS "quadmpc-sim: no EGL or libpng, building without offscreen rendering")
+endif()
+
+# The live window (--view) needs GLFW (Debian: libglfw3-dev); without it --view says so and the
+# simulator runs headless.
+find_package(glfw3 3.3 QUIET)
+if(TARGET glfw)
+  target_link_libraries(quadmpc_sim_core PRIVATE glfw)
+  target_compile_definitions(quadmpc_sim_core PRIVATE QUADMPC_SIM_HAVE_VIEW)
+else()
+  message(STATUS "quadmpc-sim: no GLFW, building without the live view")
 endif()
 
 quadmpc_add_tool(quadmpc-sim SOURCES app/main.cpp LIBS quadmpc_sim_core)

@@ -37,26 +37,26 @@ const char* egl_error_text() {
 struct OffscreenRenderer::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
-  mjModel* model = nullptr;  // a copy, whose offscreen buffer size we may set
-  mjvScene scene;
-  mjvOption option;
+  std::unique_ptr<RobotScene> scene;
   mjrContext gl;
-  bool scene_made = false;
   bool gl_made = false;
 
   ~Impl() {
     if (gl_made) mjr_freeContext(&gl);
-    if (scene_made) mjv_freeScene(&scene);
-    if (model != nullptr) mj_deleteModel(model);
+    scene.reset();
     if (context != EGL_NO_CONTEXT) {
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, context);
     }
     if (display != EGL_NO_DISPLAY) eglTerminate(display);
   }
+
+  RgbImage draw(const mjvCamera& camera, const SceneState* state, const RenderView& view,
+                const std::string& caption);
 };
 
-OffscreenRenderer::OffscreenRenderer(const mjModel& model, int max_width, int max_height)
+OffscreenRenderer::OffscreenRenderer(const mjModel& model, int max_width, int max_height,
+                                     const std::vector<std::string>& feet)
     : impl_(std::make_unique<Impl>()) {
   // Surfaceless: no window system, no pbuffer; MuJoCo renders into its own framebuffer object.
   const auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -94,28 +94,12 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, int max_width, int ma
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context)) {
     throw RenderError(std::string("cannot make the OpenGL context current: ") + egl_error_text());
   }
-  impl_->model = mj_copyModel(nullptr, &model);
-  impl_->model->vis.global.offwidth = std::max(max_width, 1);
-  impl_->model->vis.global.offheight = std::max(max_height, 1);
-  // The scene has collision shapes only, all grey by default: a light ground, an orange robot
-  // and a brighter headlight make the pictures readable.
-  mjModel& m = *impl_->model;
-  for (int g = 0; g < m.ngeom; ++g) {
-    const bool ground = m.geom_bodyid[g] == 0;
-    const float rgba[4] = {ground ? 0.8f : 0.95f, ground ? 0.8f : 0.55f, ground ? 0.78f : 0.2f,
-                           1.0f};
-    std::copy(rgba, rgba + 4, m.geom_rgba + 4 * g);
-  }
-  for (int k = 0; k < 3; ++k) {
-    m.vis.headlight.ambient[k] = 0.35f;
-    m.vis.headlight.diffuse[k] = 0.7f;
-  }
-  mjv_defaultOption(&impl_->option);
-  mjv_defaultScene(&impl_->scene);
-  mjv_makeScene(impl_->model, &impl_->scene, 2000);
-  impl_->scene_made = true;
+  impl_->scene =
+      std::make_unique<RobotScene>(model, feet, std::max(max_width, 1), std::max(max_height, 1));
   mjr_defaultContext(&impl_->gl);
-  mjr_makeContext(impl_->model, &impl_->gl, mjFONTSCALE_100);
+  // Video frames (720 lines) get a larger caption font than small test pictures.
+  mjr_makeContext(&impl_->scene->model(), &impl_->gl,
+                  max_height >= 600 ? mjFONTSCALE_150 : mjFONTSCALE_100);
   impl_->gl_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &impl_->gl);
   if (impl_->gl.currentBuffer != mjFB_OFFSCREEN) throw RenderError("no offscreen buffer");
@@ -123,37 +107,30 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, int max_width, int ma
 
 OffscreenRenderer::~OffscreenRenderer() = default;
 
-RgbImage OffscreenRenderer::render(mjData& data, int target_body, const RenderView& view) {
-  Impl& r = *impl_;
-  eglMakeCurrent(r.display, EGL_NO_SURFACE, EGL_NO_SURFACE, r.context);
+RgbImage OffscreenRenderer::render(const mjData& data, int target_body, const RenderView& view) {
+  impl_->scene->pose(data);
+  CameraAim aim{view.distance, view.azimuth, view.elevation,
+                Eigen::Vector3d(data.xpos + 3 * target_body)};
+  return impl_->draw(free_camera(aim), nullptr, view, {});
+}
+
+RgbImage OffscreenRenderer::render(const SceneState& state, const RenderView& view,
+                                   const std::string& caption) {
+  impl_->scene->pose(state);
+  CameraAim aim{view.distance, view.azimuth, view.elevation, impl_->scene->base_position()};
+  return impl_->draw(free_camera(aim), &state, view, caption);
+}
+
+RgbImage OffscreenRenderer::Impl::draw(const mjvCamera& camera, const SceneState* state,
+                                       const RenderView& view, const std::string& caption) {
+  eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
   RgbImage image;
-  image.width = std::min(view.width, r.gl.offWidth);
-  image.height = std::min(view.height, r.gl.offHeight);
-  mjvCamera camera;
-  mjv_defaultCamera(&camera);
-  camera.type = mjCAMERA_FREE;
-  camera.distance = view.distance;
-  camera.azimuth = view.azimuth;
-  camera.elevation = view.elevation;
-  for (int k = 0; k < 3; ++k) camera.lookat[k] = data.xpos[3 * target_body + k];
-  mjv_updateScene(r.model, &data, &r.option, nullptr, &camera, mjCAT_ALL, &r.scene);
-  // The links, as capsules from each body's parent frame to its own.
-  const float link_rgba[4] = {0.35f, 0.45f, 0.6f, 1.0f};
-  for (int b = 2; b < r.model->nbody && r.scene.ngeom < r.scene.maxgeom; ++b) {
-    const int parent = r.model->body_parentid[b];
-    if (parent <= 0) continue;
-    const mjtNum* a = data.xpos + 3 * parent;
-    const mjtNum* c = data.xpos + 3 * b;
-    mjvGeom* geom = r.scene.geoms + r.scene.ngeom;
-    mjv_initGeom(geom, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, link_rgba);
-    mjv_makeConnector(geom, mjGEOM_CAPSULE, 0.012, a[0], a[1], a[2], c[0], c[1], c[2]);
-    geom->category = mjCAT_DECOR;
-    ++r.scene.ngeom;
-  }
+  image.width = std::min(view.width, gl.offWidth);
+  image.height = std::min(view.height, gl.offHeight);
   const mjrRect viewport = {0, 0, image.width, image.height};
-  mjr_render(viewport, &r.scene, &r.gl);
+  draw_scene(scene->update(camera, state), gl, viewport, caption);
   std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(image.width * image.height * 3));
-  mjr_readPixels(bottom_up.data(), nullptr, viewport, &r.gl);
+  mjr_readPixels(bottom_up.data(), nullptr, viewport, &gl);
   image.pixels.resize(bottom_up.size());
   const std::size_t row = static_cast<std::size_t>(image.width) * 3;
   for (int y = 0; y < image.height; ++y) {
@@ -183,11 +160,14 @@ bool offscreen_rendering_built() {
 
 struct OffscreenRenderer::Impl {};
 
-OffscreenRenderer::OffscreenRenderer(const mjModel&, int, int) {
+OffscreenRenderer::OffscreenRenderer(const mjModel&, int, int, const std::vector<std::string>&) {
   throw RenderError("this build has no offscreen rendering (EGL or libpng were not found)");
 }
 OffscreenRenderer::~OffscreenRenderer() = default;
-RgbImage OffscreenRenderer::render(mjData&, int, const RenderView&) {
+RgbImage OffscreenRenderer::render(const mjData&, int, const RenderView&) {
+  return {};
+}
+RgbImage OffscreenRenderer::render(const SceneState&, const RenderView&, const std::string&) {
   return {};
 }
 void write_png(const std::string& path, const RgbImage&) {

@@ -109,4 +109,32 @@ void DdsCommandSink::estop(bool engage, const std::string& reason) {
   (void)estop_writer_.write(m);
 }
 
+ControllerStatusListener::ControllerStatusListener(const dds::Participant& participant)
+    : topic_(participant, dds::topics::kStatus),
+      reader_(participant, topic_, dds::Qos::telemetry()) {}
+
+const ControllerReport& ControllerStatusListener::poll() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  const std::int64_t now_ns = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+  bool fresh = false;
+  while (true) {
+    const auto taken = reader_.take(sample_);
+    if (!taken.ok() || !taken.value()) break;
+    fresh = true;
+  }
+  if (fresh) {
+    const dds::msg::Status& s = sample_.get();
+    heard_ns_ = now_ns;
+    report_.mode = s.mode < dds::kModeCount ? dds::to_string(static_cast<dds::Mode>(s.mode))
+                                            : (s.mode == 6 ? "fault" : "?");
+    const dds::msg::Twist& v = s.active_command.velocity;
+    report_.command = Eigen::Vector3d(v.linear.x, v.linear.y, v.angular.z);
+    report_.solver_rate_hz = s.solver_rate;
+  } else if (now_ns - heard_ns_ > 1'000'000'000) {
+    report_ = {};
+  }
+  return report_;
+}
+
 }  // namespace quadmpc::sim

@@ -28,6 +28,10 @@ options:
   --bus NAME=SPEC     put bus NAME on SPEC instead (e.g. FL=udp://127.0.0.1:47000); repeatable
   --mesh-path DIR     look for package://PKG/rest meshes as DIR/PKG/rest or DIR/rest, before
                       the config's robot.mesh_search_path; repeatable
+  --view              show the robot in a window (mouse: orbit, pan, zoom; space: pause the
+                      picture; F: follow the robot); drawn on its own thread at up to 30 Hz,
+                      so it never slows the simulation. Without a display it says so and runs
+                      headless; closing the window ends the view, not the simulation
   --help              this text
 
 Stops cleanly on SIGINT and SIGTERM. Exit status: 0 done, 1 error, 2 bad command line.
@@ -82,6 +86,8 @@ SimOptions parse_sim_options(const std::vector<std::string>& args) {
         throw UsageError("--bus: expected NAME=SPEC, got '" + spec + "'");
       }
       options.bus_overrides.push_back(spec);
+    } else if (arg == "--view") {
+      options.view = true;
     } else if (arg == "--mesh-path") {
       options.mesh_paths.push_back(value());
     } else {

@@ -13,6 +13,7 @@
 
 #include "quadmpc/dds/participant.hpp"
 #include "quadmpc/sim/ground_truth_csv.hpp"
+#include "quadmpc/sim/live_view.hpp"
 #include "quadmpc/sim/offscreen_renderer.hpp"
 #include "quadmpc/sim/scenario.hpp"
 #include "quadmpc/sim/sim_dds.hpp"
@@ -134,6 +135,21 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
     }
   }
 
+  // The window's thread polls the daemon's status for its caption; physics only offers states.
+  std::optional<ControllerStatusListener> controller;
+  std::unique_ptr<LiveView> view;
+  if (options.view) {
+    controller.emplace(participant);
+    LiveViewOptions view_options;
+    view_options.feet = config.robot.feet;
+    view_options.controller = [&controller] { return controller->poll(); };
+    try {
+      view = std::make_unique<LiveView>(sim.model(), std::move(view_options));
+    } catch (const ViewUnavailable& e) {
+      std::fprintf(stderr, "quadmpc-sim: --view: %s; running headless\n", e.what());
+    }
+  }
+
   std::vector<pollfd> fds;
   for (std::size_t b = 0; b < sim.bus_count(); ++b)
     fds.push_back({sim.bus_native_handle(b), POLLIN, 0});
@@ -163,6 +179,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
       (void)truth.publish(stamp, sim.ground_truth());
       if (csv) csv->write(sim.ground_truth());
     }
+    if (view) view->offer(sim.data(), sim.ground_truth());
     ++k;
     if (!options.fast) {
       const std::int64_t deadline = start_ns + k * dt_ns;

@@ -1,8 +1,7 @@
 #pragma once
 // Offscreen pictures of the simulation, written as PNG: MuJoCo's renderer in an EGL context
 // without any window or display (Mesa's surfaceless platform, software rendering), so it works
-// on a headless machine. The scene shows the collision shapes (trunk box, foot spheres) and
-// draws each link as a capsule from its parent's frame, since the URDF has no visuals here.
+// on a headless machine. What the pictures show is robot_scene.hpp's.
 //
 // Built only where EGL and libpng were found (QUADMPC_SIM_HAVE_RENDER); elsewhere, and where no
 // EGL display can be opened, constructing a renderer throws RenderError.
@@ -13,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "quadmpc/sim/robot_scene.hpp"
 
 namespace quadmpc::sim {
 
@@ -40,14 +41,18 @@ bool offscreen_rendering_built();
 
 class OffscreenRenderer {
  public:
-  // A GL context and buffers for images up to max_width x max_height. Throws RenderError.
-  OffscreenRenderer(const mjModel& model, int max_width, int max_height);
+  // A GL context and buffers for images up to max_width x max_height, of the simulator's scene
+  // `model` with the force arrows of `feet` (robot_scene.hpp). Throws RenderError.
+  OffscreenRenderer(const mjModel& model, int max_width, int max_height,
+                    const std::vector<std::string>& feet = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // Renders data (a state of `model`'s structure) looking at body `target`.
-  RgbImage render(mjData& data, int target_body, const RenderView& view);
+  RgbImage render(const mjData& data, int target_body, const RenderView& view);
+  // Renders a state with its arrows, looking at the trunk, with a caption line at the top.
+  RgbImage render(const SceneState& state, const RenderView& view, const std::string& caption);
 
  private:
   struct Impl;

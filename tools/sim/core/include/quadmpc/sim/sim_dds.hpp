@@ -3,11 +3,14 @@
 // it), the ground truth on rt/quadmpc/sim/ground_truth (quadmpc_msgs/GroundTruth: the CSV's
 // conventions, plus the feet's contact forces), and the scenario's commands on the daemon's
 // command topics.
+#include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "quadmpc/dds/messages.hpp"
+#include "quadmpc/dds/reader.hpp"
 #include "quadmpc/dds/writer.hpp"
 #include "quadmpc/sim/imu_model.hpp"
 #include "quadmpc/sim/scenario.hpp"
@@ -61,6 +64,27 @@ class DdsCommandSink : public CommandSink {
   dds::Writer<dds::msg::Twist> twist_writer_;
   dds::Topic<dds::msg::EStop> estop_topic_;
   dds::Writer<dds::msg::EStop> estop_writer_;
+};
+
+// What the live view's caption says about the controller: the daemon's newest rt/quadmpc/status.
+struct ControllerReport {
+  std::string mode;                        // "stand", "locomote", ...; empty: nothing heard
+  std::optional<Eigen::Vector3d> command;  // the command in force: vx, vy, yaw rate
+  std::optional<double> solver_rate_hz;
+};
+
+class ControllerStatusListener {
+ public:
+  explicit ControllerStatusListener(const dds::Participant& participant);
+  // Takes what arrived since the last call; a report older than 1 s counts as nothing heard.
+  const ControllerReport& poll();
+
+ private:
+  dds::Topic<dds::msg::Status> topic_;
+  dds::Reader<dds::msg::Status> reader_;
+  dds::Sample<dds::msg::Status> sample_;
+  ControllerReport report_;
+  std::int64_t heard_ns_ = 0;
 };
 
 }  // namespace quadmpc::sim

@@ -28,6 +28,7 @@ struct SimOptions {
   std::optional<std::string> out_dir;
   std::vector<std::string> bus_overrides;  // NAME=SPEC
   std::vector<std::string> mesh_paths;     // --mesh-path DIR, searched before the config's
+  bool view = false;  // a live window (live_view.hpp); without a display it runs headless
   bool help = false;
 };
 
