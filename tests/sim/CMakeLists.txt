@@ -44,3 +44,15 @@ if(X11_FOUND)
     QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>")
   add_dependencies(sim_view_test quadmpc-sim)
 endif()
+
+# The demo's video (quadmpc-video), from a short recording (label view).
+quadmpc_add_gtest(sim_video_test
+  SOURCES video_test.cpp
+  LIBS quadmpc_sim_video
+  LABELS view integration
+  TIMEOUT 180)
+target_include_directories(sim_video_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/can)
+target_compile_definitions(sim_video_test PRIVATE
+  QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>"
+  QUADMPC_VIDEO_PROGRAM="$<TARGET_FILE:quadmpc-video>")
+add_dependencies(sim_video_test quadmpc-sim quadmpc-video)

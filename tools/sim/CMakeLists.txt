@@ -50,6 +50,7 @@ else()
 endif()
 
 quadmpc_add_tool(quadmpc-sim SOURCES app/main.cpp LIBS quadmpc_sim_core)
+add_subdirectory(video)
 
 # Per-step costs (a build target, not a test): build/<dir>/tools/sim/bench/sim_step_bench
 if(QUADMPC_BUILD_BENCHMARKS)
