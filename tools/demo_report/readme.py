@@ -10,13 +10,15 @@ FILES = (("control.csv", "quadmpcd, one row per control tick (CLOCK_MONOTONIC s)
          ("failures.txt", "tools/demo, what went wrong"),
          ("ctl.log", "quadmpc-ctl's messages"),
          ("quadmpcd.log", "the daemon's log"), ("sim.log", "the simulator's log"),
-         ("config.yaml", "the robot's config the run used"))
+         ("config.yaml", "the robot's config the run used"),
+         ("demo.mp4", "quadmpc-video, the session rendered after the run from ground_truth.csv"),
+         ("demo.png", "the video's poster frame"))
 
 
 def write_readme(run, numbers, figures, problems, not_drawn=""):
     """figures: [(file, caption)]; not_drawn: why the figures are not in DIR, if they are not
     (their captions are still listed, for the numbers in them)."""
-    lines = (["# quadmpc demo report", ""] + failures(run) + session(run) +
+    lines = (["# quadmpc demo report", ""] + failures(run) + session(run) + video(run) +
              ["## Numbers", ""] + (numbers or ["(no data)"]) + [""] +
              figure_list(figures, not_drawn))
     if problems:
@@ -43,6 +45,18 @@ def session(run):
     for t, name, cmd in run.phase_marks:
         lines.append(f"- {t - run.t0:6.1f} s  **{name}**" + (f": `{cmd}`" if cmd else ""))
     return lines + [""]
+
+
+def video(run):
+    """The video tools/demo rendered after the session (quadmpc-video), when there is one."""
+    if not os.path.exists(os.path.join(run.dir, "demo.mp4")):
+        return []
+    picture = ("[![the session: demo.mp4](demo.png)](demo.mp4)"
+               if os.path.exists(os.path.join(run.dir, "demo.png")) else "[demo.mp4](demo.mp4)")
+    return ["## Video", "", picture, "",
+            "The session rendered offscreen after the run from the simulator's ground truth "
+            "(30 fps, 1280×720; the caption from phases.csv and solves.csv), so the rendering "
+            "could not disturb the real-time run.", ""]
 
 
 def figure_list(figures, not_drawn):

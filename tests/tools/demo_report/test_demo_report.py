@@ -197,6 +197,16 @@ def read(path):
         return f.read()
 
 
+def no_matplotlib(directory):
+    """A PYTHONPATH with a module named matplotlib ahead of the installed one, that fails to
+    import."""
+    blocker = os.path.join(directory, "no-matplotlib")
+    os.makedirs(blocker, exist_ok=True)
+    with open(os.path.join(blocker, "matplotlib.py"), "w") as f:
+        f.write('raise ImportError("matplotlib made unimportable by the test")\n')
+    return blocker
+
+
 def linked_figures(readme):
     return re.findall(r"!\[[^\]]*\]\(([^)]+)\)", readme)
 
@@ -307,18 +317,31 @@ class ReportNumbers(unittest.TestCase):
         self.assertIn(f"median {statistics.median(ms):.2f} ms", texts)
 
 
+class ReportVideo(unittest.TestCase):
+    """tools/demo's video (quadmpc-video) is linked from the index, with its poster."""
+
+    def test_links_the_video_with_its_poster_when_there_is_one(self):
+        with tempfile.TemporaryDirectory(prefix="demo-report-test-") as run_dir:
+            write_run(run_dir)
+            run_report([run_dir], {"PYTHONPATH": no_matplotlib(run_dir)})
+            self.assertNotIn("demo.mp4", read(os.path.join(run_dir, "README.md")))
+            for name in ("demo.mp4", "demo.png"):
+                with open(os.path.join(run_dir, name), "wb") as f:
+                    f.write(b"not really a video")
+            result = run_report([run_dir], {"PYTHONPATH": no_matplotlib(run_dir)})
+            self.assertEqual(result.returncode, 0, result.stderr)
+            readme = read(os.path.join(run_dir, "README.md"))
+            self.assertIn("## Video\n\n[![the session: demo.mp4](demo.png)](demo.mp4)\n", readme)
+            self.assertIn("- `demo.mp4`: quadmpc-video", readme)
+
+
 class ReportWithoutMatplotlib(unittest.TestCase):
     def test_writes_the_numbers_and_exits_zero(self):
         with tempfile.TemporaryDirectory(prefix="demo-report-test-") as scratch:
             run_dir = os.path.join(scratch, "run")
             os.mkdir(run_dir)
             write_run(run_dir)
-            # A module named matplotlib ahead of the installed one, that fails to import.
-            blocker = os.path.join(scratch, "no-matplotlib")
-            os.mkdir(blocker)
-            with open(os.path.join(blocker, "matplotlib.py"), "w") as f:
-                f.write('raise ImportError("matplotlib made unimportable by the test")\n')
-            result = run_report([run_dir], {"PYTHONPATH": blocker})
+            result = run_report([run_dir], {"PYTHONPATH": no_matplotlib(scratch)})
             self.assertEqual(result.returncode, 0, result.stderr)
             self.assertEqual(result.stderr.strip().splitlines(), [NO_MATPLOTLIB_MESSAGE])
             readme = read(os.path.join(run_dir, "README.md"))
