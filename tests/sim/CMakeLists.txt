@@ -39,7 +39,8 @@ if(X11_FOUND)
     LABELS view integration
     SERIAL
     TIMEOUT 120)
-  target_include_directories(sim_view_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/can)
+  target_include_directories(sim_view_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/can
+    ${PROJECT_SOURCE_DIR}/tests/daemon)
   target_compile_definitions(sim_view_test PRIVATE
     QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>")
   add_dependencies(sim_view_test quadmpc-sim)
@@ -51,7 +52,8 @@ quadmpc_add_gtest(sim_video_test
   LIBS quadmpc_sim_video
   LABELS view integration
   TIMEOUT 180)
-target_include_directories(sim_video_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/can)
+target_include_directories(sim_video_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/can
+  ${PROJECT_SOURCE_DIR}/tests/daemon)
 target_compile_definitions(sim_video_test PRIVATE
   QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>"
   QUADMPC_VIDEO_PROGRAM="$<TARGET_FILE:quadmpc-video>")

@@ -14,6 +14,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "dds_test_domain.hpp"
 #include "quadmpc/sim/sim_scene.hpp"
 #include "recorded_session.hpp"
 #include "sim_process.hpp"
@@ -47,7 +48,8 @@ std::optional<std::string> output_of(const std::string& command) {
 class SimVideo : public ::testing::Test {
  protected:
   void SetUp() override {
-    ::setenv("ROS_DOMAIN_ID", std::to_string(251 + ::getpid() % 4).c_str(), 1);
+    // The recording's simulator publishes: on a domain no daemon test listens on.
+    ::setenv("ROS_DOMAIN_ID", std::to_string(quadmpc::test::lockFreeDomain()).c_str(), 1);
     dir_ = std::filesystem::temp_directory_path() /
            ("quadmpc-video-" + std::to_string(::getpid()) + "-" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dds_test_domain.hpp"
 #include "quadmpc/sim/live_view.hpp"
 #include "sim_process.hpp"
 #include "sim_test_support.hpp"
@@ -39,7 +40,7 @@ class SimView : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!live_view_built()) GTEST_SKIP() << "this build has no live view (no GLFW)";
-    domain_ = 231 + static_cast<int>(::getpid() % 20);  // apart from the other sim tests' 201..230
+    domain_ = quadmpc::test::lockFreeDomain();  // never a domain a daemon test listens on
     ::setenv("ROS_DOMAIN_ID", std::to_string(domain_).c_str(), 1);
     out_ = std::filesystem::temp_directory_path() /
            ("quadmpc-sim-view-" + std::to_string(::getpid()) + "-" +
