@@ -10,12 +10,17 @@ add_subdirectory(mujoco)
 add_library(quadmpc_sim_core STATIC
   core/src/sim_config.cpp
   core/src/imu_model.cpp
+  core/src/sim_scene.cpp
   core/src/simulation.cpp
   core/src/scenario.cpp
   core/src/ground_truth_csv.cpp
   core/src/sim_dds.cpp
   core/src/sim_options.cpp
   core/src/sim_program.cpp
+  core/src/robot_scene.cpp
+  core/src/caption.cpp
+  core/src/view_controls.cpp
+  core/src/live_view.cpp
   core/src/offscreen_renderer.cpp)
 target_include_directories(quadmpc_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(quadmpc_sim_core
@@ -34,7 +39,18 @@ else()
   message(STATUS "quadmpc-sim: no EGL or libpng, building without offscreen rendering")
 endif()
 
+# The live window (--view) needs GLFW (Debian: libglfw3-dev); without it --view says so and the
+# simulator runs headless.
+find_package(glfw3 3.3 QUIET)
+if(TARGET glfw)
+  target_link_libraries(quadmpc_sim_core PRIVATE glfw)
+  target_compile_definitions(quadmpc_sim_core PRIVATE QUADMPC_SIM_HAVE_VIEW)
+else()
+  message(STATUS "quadmpc-sim: no GLFW, building without the live view")
+endif()
+
 quadmpc_add_tool(quadmpc-sim SOURCES app/main.cpp LIBS quadmpc_sim_core)
+add_subdirectory(video)
 
 # Per-step costs (a build target, not a test): build/<dir>/tools/sim/bench/sim_step_bench
 if(QUADMPC_BUILD_BENCHMARKS)

@@ -32,6 +32,10 @@ options:
                       ROS_SECURITY_KEYSTORE when ROS_SECURITY_ENABLE=true
   --enclave NAME      the enclave to publish the IMU as (default /robot). A scenario that
                       sends commands needs an enclave allowed to (role operator)
+  --view              show the robot in a window (mouse: orbit, pan, zoom; space: pause the
+                      picture; F: follow the robot); drawn on its own thread at up to 30 Hz,
+                      so it never slows the simulation. Without a display it says so and runs
+                      headless; closing the window ends the view, not the simulation
   --help              this text
 
 Stops cleanly on SIGINT and SIGTERM. Exit status: 0 done, 1 error, 2 bad command line.
@@ -86,6 +90,8 @@ SimOptions parse_sim_options(const std::vector<std::string>& args) {
         throw UsageError("--bus: expected NAME=SPEC, got '" + spec + "'");
       }
       options.bus_overrides.push_back(spec);
+    } else if (arg == "--view") {
+      options.view = true;
     } else if (arg == "--mesh-path") {
       options.mesh_paths.push_back(value());
     } else if (arg == "--keystore") {

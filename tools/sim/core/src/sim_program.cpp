@@ -13,6 +13,7 @@
 
 #include "quadmpc/dds/participant.hpp"
 #include "quadmpc/sim/ground_truth_csv.hpp"
+#include "quadmpc/sim/live_view.hpp"
 #include "quadmpc/sim/offscreen_renderer.hpp"
 #include "quadmpc/sim/scenario.hpp"
 #include "quadmpc/sim/sim_dds.hpp"
@@ -107,8 +108,10 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
   const std::int64_t epoch_realtime_ns = clock_ns(CLOCK_REALTIME);
   if (options.out_dir) {
     std::filesystem::create_directories(*options.out_dir);
-    csv =
-        std::make_unique<GroundTruthCsv>(*options.out_dir + "/ground_truth.csv", config.robot.feet);
+    std::vector<std::string> joints;
+    for (const can::MotorConfig& motor : config.motors.motors) joints.push_back(motor.joint);
+    csv = std::make_unique<GroundTruthCsv>(*options.out_dir + "/ground_truth.csv",
+                                           config.robot.feet, joints);
     sim.start_candump_logs(*options.out_dir, static_cast<double>(epoch_realtime_ns) * 1e-9);
     const std::string clock_path = *options.out_dir + "/sim_clock.csv";
     clock_csv.reset(std::fopen(clock_path.c_str(), "w"));
@@ -134,6 +137,21 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
     } catch (const RenderError& e) {
       throw std::runtime_error(std::string("the scenario's render events cannot be served: ") +
                                e.what());
+    }
+  }
+
+  // The window's thread polls the daemon's status for its caption; physics only offers states.
+  std::optional<ControllerStatusListener> controller;
+  std::unique_ptr<LiveView> view;
+  if (options.view) {
+    controller.emplace(participant);
+    LiveViewOptions view_options;
+    view_options.feet = config.robot.feet;
+    view_options.controller = [&controller] { return controller->poll(); };
+    try {
+      view = std::make_unique<LiveView>(sim.model(), std::move(view_options));
+    } catch (const ViewUnavailable& e) {
+      std::fprintf(stderr, "quadmpc-sim: --view: %s; running headless\n", e.what());
     }
   }
 
@@ -166,6 +184,7 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
       (void)truth.publish(stamp, sim.ground_truth());
       if (csv) csv->write(sim.ground_truth());
     }
+    if (view) view->offer(sim.data(), sim.ground_truth());
     ++k;
     if (!options.fast) {
       const std::int64_t deadline = start_ns + k * dt_ns;

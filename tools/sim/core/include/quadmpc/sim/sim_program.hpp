@@ -31,6 +31,7 @@ struct SimOptions {
   // DDS Security (--keystore, --enclave), else ROS 2's ROS_SECURITY_* variables; the
   // simulator stands in for the robot's IMU, so its enclave defaults to /robot.
   std::string keystore, enclave;
+  bool view = false;  // a live window (live_view.hpp); without a display it runs headless
   bool help = false;
 };
 
