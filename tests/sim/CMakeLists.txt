@@ -13,6 +13,7 @@ quadmpc_add_gtest(sim_unit_test
 
 quadmpc_add_gtest(sim_closed_loop_test
   SOURCES closed_loop_test.cpp imu_physics_test.cpp render_test.cpp third_party_test.cpp
+    plan_overlay_test.cpp
     collision_geometry_test.cpp
   LIBS quadmpc_sim_core
   LABELS sim

@@ -96,6 +96,17 @@ struct LiveView::Impl {
   void run(std::promise<std::string>& opened);
   void draw(GLFWwindow* window, const mjrContext& gl);
   void take_newest();
+  // The plan is in the daemon's odom frame, whose origin drifts from the world's with the
+  // estimate: it is drawn shifted so that its knot 0 sits under the true trunk (horizontally).
+  void placePlan() {
+    shown.plan_base = report.plan_base;
+    shown.plan_footholds = report.plan_footholds;
+    if (shown.plan_base.empty()) return;
+    Eigen::Vector3d shift = scene.base_position() - shown.plan_base.front();
+    shift.z() = 0.0;
+    for (auto& p : shown.plan_base) p += shift;
+    for (auto& p : shown.plan_footholds) p += shift;
+  }
 };
 
 void LiveView::Impl::take_newest() {
@@ -114,6 +125,7 @@ void LiveView::Impl::draw(GLFWwindow* window, const mjrContext& gl) {
     if (options.controller) report = options.controller();
     shown.command = report.command;
     scene.pose(shown);
+    placePlan();
     const Eigen::Quaterniond q(shown.qpos[3], shown.qpos[4], shown.qpos[5], shown.qpos[6]);
     const double alpha = std::min(1.0, 1.0 / (kSpeedSmoothingS * options.rate_hz));
     speed += alpha * (heading_speed(q.normalized(), shown_velocity) - speed);

@@ -13,11 +13,14 @@ constexpr float kRobotRgba[4] = {0.95f, 0.55f, 0.2f, 1.0f};
 constexpr float kLinkRgba[4] = {0.35f, 0.45f, 0.6f, 1.0f};
 constexpr float kForceRgba[4] = {0.85f, 0.1f, 0.1f, 1.0f};
 constexpr float kCommandRgba[4] = {0.1f, 0.7f, 0.2f, 1.0f};
+constexpr float kPlanRgba[4] = {0.2f, 0.4f, 1.0f, 0.9f};
+constexpr float kFootholdRgba[4] = {0.1f, 0.85f, 0.9f, 0.9f};
 
 constexpr double kTile = 0.5;            // m, the floor's checker
 constexpr int kTilesAcross = 16;         // around the robot: 8 m x 8 m
 constexpr double kArrowPerWeight = 0.4;  // m of force arrow per robot weight
 constexpr double kCommandAheadS = 1.0;   // the command arrow: where it would go in 1 s
+constexpr double kPlanLift = 0.08;       // m: the planned trunk path above the trunk's centre
 constexpr int kMaxGeoms = 2000;
 
 int free_joint_body(const mjModel& m) {
@@ -104,6 +107,7 @@ mjvScene& RobotScene::update(const mjvCamera& camera, const SceneState* state) {
   if (state != nullptr) {
     add_foot_forces(state->foot_forces);
     if (state->command) add_command(*state->command);
+    add_plan(*state);
   }
   return scene_;
 }
@@ -177,6 +181,27 @@ void RobotScene::add_command(const Eigen::Vector3d& command) {
   if (geom == nullptr) return;
   mjv_makeConnector(geom, mjGEOM_ARROW, 0.015, from.x(), from.y(), from.z(), to.x(), to.y(),
                     to.z());
+}
+
+void RobotScene::add_plan(const SceneState& state) {
+  // The trunk's path is drawn a little above the trunk's centre, where its box does not hide it.
+  const Eigen::Vector3d lift(0.0, 0.0, kPlanLift);
+  for (std::size_t k = 1; k < state.plan_base.size(); ++k) {
+    const Eigen::Vector3d a = state.plan_base[k - 1] + lift;
+    const Eigen::Vector3d b = state.plan_base[k] + lift;
+    if ((b - a).norm() < 1e-6) continue;  // a standing plan: knots on top of each other
+    mjvGeom* geom = new_decor_geom(mjGEOM_CAPSULE, kPlanRgba);
+    if (geom == nullptr) return;
+    mjv_makeConnector(geom, mjGEOM_CAPSULE, 0.006, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  }
+  for (const Eigen::Vector3d& f : state.plan_footholds) {
+    mjvGeom* geom = new_decor_geom(mjGEOM_SPHERE, kFootholdRgba);
+    if (geom == nullptr) return;
+    const mjtNum size[3] = {0.015, 0.015, 0.015};
+    const mjtNum pos[3] = {f.x(), f.y(), f.z()};
+    mjv_initGeom(geom, mjGEOM_SPHERE, size, pos, nullptr, kFootholdRgba);
+    geom->category = mjCAT_DECOR;
+  }
 }
 
 void draw_scene(mjvScene& scene, const mjrContext& gl, const mjrRect& viewport,

@@ -111,7 +111,43 @@ void DdsCommandSink::estop(bool engage, const std::string& reason) {
 
 ControllerStatusListener::ControllerStatusListener(const dds::Participant& participant)
     : topic_(participant, dds::topics::kStatus),
-      reader_(participant, topic_, dds::Qos::telemetry()) {}
+      reader_(participant, topic_, dds::Qos::telemetry()),
+      plan_topic_(participant, dds::topics::kPlan),
+      plan_reader_(participant, plan_topic_, dds::Qos::telemetry()) {}
+
+void ControllerStatusListener::takePlan(std::int64_t now_ns) {
+  bool fresh = false;
+  while (true) {
+    const auto taken = plan_reader_.take(plan_sample_);
+    if (!taken.ok() || !taken.value()) break;
+    fresh = true;
+  }
+  if (!fresh) {
+    if (now_ns - plan_heard_ns_ > 1'000'000'000) {
+      report_.plan_base.clear();
+      report_.plan_footholds.clear();
+    }
+    return;
+  }
+  plan_heard_ns_ = now_ns;
+  const dds::msg::Plan& plan = plan_sample_.get();
+  const auto poses = dds::view(plan.base_poses);
+  const auto feet = dds::view(plan.foot_positions);
+  const auto contacts = dds::view(plan.contact_masks);
+  report_.plan_base.clear();
+  report_.plan_footholds.clear();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const auto& p = poses[k].position;
+    report_.plan_base.emplace_back(p.x, p.y, p.z);
+    if (contacts.size() != poses.size() || feet.size() != 4 * poses.size()) continue;
+    for (std::size_t foot = 0; foot < 4; ++foot) {
+      const bool stance = (contacts[k] >> foot) & 1u;
+      const bool was_stance = k > 0 && ((contacts[k - 1] >> foot) & 1u);
+      const auto& f = feet[4 * k + foot];
+      if (stance && !was_stance) report_.plan_footholds.emplace_back(f.x, f.y, f.z);
+    }
+  }
+}
 
 const ControllerReport& ControllerStatusListener::poll() {
   timespec ts{};
@@ -132,8 +168,11 @@ const ControllerReport& ControllerStatusListener::poll() {
     report_.command = Eigen::Vector3d(v.linear.x, v.linear.y, v.angular.z);
     report_.solver_rate_hz = s.solver_rate;
   } else if (now_ns - heard_ns_ > 1'000'000'000) {
-    report_ = {};
+    report_.mode.clear();
+    report_.command.reset();
+    report_.solver_rate_hz.reset();
   }
+  takePlan(now_ns);
   return report_;
 }
 

@@ -7,7 +7,8 @@
 // - a checkered floor around the robot: on a plain ground a camera that follows the robot would
 //   show no motion at all;
 // - the ground's force on each foot as a red arrow (0.4 m per robot weight);
-// - the commanded velocity as a green arrow from the trunk (the distance covered in 1 s).
+// - the commanded velocity as a green arrow from the trunk (the distance covered in 1 s);
+// - the controller's plan when known: the trunk's path and the footholds.
 //
 // The scene keeps its own copy of the model and its own state, posed by kinematics alone from a
 // qpos: the simulation's state is only read, never touched.
@@ -30,6 +31,9 @@ struct SceneState {
   // The commanded base velocity, when known: vx, vy (m/s, in the base's heading frame) and the
   // yaw rate (rad/s).
   std::optional<Eigen::Vector3d> command;
+  // The controller's plan, world frame: the trunk's path (a thin blue line, drawn 8 cm above
+  // the trunk's centre) and the footholds (cyan spheres). Empty: not drawn.
+  std::vector<Eigen::Vector3d> plan_base, plan_footholds;
 };
 
 // A free camera looking at a point: the renderers aim it at the trunk to follow the robot.
@@ -70,6 +74,7 @@ class RobotScene {
   void add_floor_tiles();
   void add_foot_forces(const std::vector<Eigen::Vector3d>& forces);
   void add_command(const Eigen::Vector3d& command);
+  void add_plan(const SceneState& state);
   mjvGeom* new_decor_geom(int type, const float rgba[4]);
 
   mjModel* model_ = nullptr;

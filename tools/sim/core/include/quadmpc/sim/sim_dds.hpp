@@ -71,20 +71,30 @@ struct ControllerReport {
   std::string mode;                        // "stand", "locomote", ...; empty: nothing heard
   std::optional<Eigen::Vector3d> command;  // the command in force: vx, vy, yaw rate
   std::optional<double> solver_rate_hz;
+  // The newest plan (rt/quadmpc/plan), in the daemon's odom frame: the trunk's path over the
+  // horizon and the footholds (where a foot stands at knot 0 or touches down later). Empty:
+  // no plan heard within 1 s.
+  std::vector<Eigen::Vector3d> plan_base, plan_footholds;
 };
 
 class ControllerStatusListener {
  public:
   explicit ControllerStatusListener(const dds::Participant& participant);
-  // Takes what arrived since the last call; a report older than 1 s counts as nothing heard.
+  // Takes what arrived since the last call; a status or plan older than 1 s counts as nothing
+  // heard.
   const ControllerReport& poll();
 
  private:
+  void takePlan(std::int64_t now_ns);
+
   dds::Topic<dds::msg::Status> topic_;
   dds::Reader<dds::msg::Status> reader_;
   dds::Sample<dds::msg::Status> sample_;
+  dds::Topic<dds::msg::Plan> plan_topic_;
+  dds::Reader<dds::msg::Plan> plan_reader_;
+  dds::Sample<dds::msg::Plan> plan_sample_;
   ControllerReport report_;
-  std::int64_t heard_ns_ = 0;
+  std::int64_t heard_ns_ = 0, plan_heard_ns_ = 0;
 };
 
 }  // namespace quadmpc::sim
