@@ -63,6 +63,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
     SOURCES daemon_sim_secure_test.cpp ${PROJECT_SOURCE_DIR}/tests/security/support/keystore.cpp
     LABELS sim)
   target_include_directories(daemon_sim_secure_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/security)
+  # A 10 kHz flood of bad commands against the daemon (issue 18, log hygiene).
+  quadmpc_add_daemon_sim_test(daemon_sim_flood_test SOURCES daemon_sim_flood_test.cpp
+    LABELS sim)
   # What RViz2 sees, read with the ROS 2 reference types of tests/dds (ros2_reference.idl).
   quadmpc_add_daemon_sim_test(daemon_sim_viewer_test
     SOURCES daemon_sim_viewer_test.cpp $<TARGET_OBJECTS:quadmpc_test_ros2_reference>
