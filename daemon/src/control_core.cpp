@@ -59,6 +59,7 @@ const JointCommands& ControlCore::tick(const ControlInputs& in) {
   // No policy at all counts as stale: the MPC cannot drive without one.
   s.policy_stale = (eval.flags & (kEvalNoPolicy | kEvalStale)) != 0;
   s.imu_silent_ns = in.imu_silent_ns;
+  s.imu_frozen = in.imu_frozen;
   s.policy_available = policy != nullptr;
   s.policy_saturated = (eval.flags & kEvalClamped) != 0;
   s.solver_failure = in.solver_failure || (eval.flags & (kEvalNonFinite | kEvalBadEstimate)) != 0;

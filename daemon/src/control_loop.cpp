@@ -160,7 +160,17 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
   }
   if (const ImuMail* imu = shared_.imu.read()) {
     in.imu = imu->sample;
-    in.imu_silent_ns = std::max<std::int64_t>(0, now_ns - imu->stamp_ns);
+    // A real IMU's noise makes every reading differ in its last bits: a sample identical to the
+    // previous new one is a hung driver repeating itself, and does not count as fresh.
+    const ImuSample& r = imu->sample;
+    if (!have_imu_ || r.gyro != last_new_imu_.gyro || r.accel != last_new_imu_.accel ||
+        r.orientation.coeffs() != last_new_imu_.orientation.coeffs()) {
+      last_new_imu_ = r;
+      last_new_imu_ns_ = imu->stamp_ns;
+      have_imu_ = true;
+    }
+    in.imu_silent_ns = std::max<std::int64_t>(0, now_ns - last_new_imu_ns_);
+    in.imu_frozen = imu->stamp_ns > last_new_imu_ns_;
   }
   in.request = SafetyRequest::None;
   in.estop = shutting_down;

@@ -147,8 +147,10 @@ bool SafetyMachine::findFault(const SafetyInputs& in, bool mpc_active, Fault& fa
   }
   if (mpc_active && in.imu_silent_ns > config_.imu_timeout_ns) {
     fault = {TransitionReason::ImuTimeout, -1};
-    std::snprintf(text, text_size, "no IMU sample for %d ms",
-                  static_cast<int>(in.imu_silent_ns / 1'000'000));
+    std::snprintf(
+        text, text_size,
+        in.imu_frozen ? "IMU frozen (identical samples) for %d ms" : "no IMU sample for %d ms",
+        static_cast<int>(in.imu_silent_ns / 1'000'000));
     return true;
   }
   // A stale policy only matters while the policy drives the motors.

@@ -16,3 +16,8 @@ if(TARGET quadmpc_lockstep)
   quadmpc_add_gtest(lockstep_terrain_test SOURCES terrain_test.cpp
     LIBS quadmpc_lockstep quadmpc_daemon_app LABELS integration TIMEOUT 300)
 endif()
+# The fault campaign's lockstep rows (label faults: daemon/README.md, "Faults").
+if(TARGET quadmpc_lockstep)
+  quadmpc_add_gtest(lockstep_faults_test SOURCES faults_test.cpp
+    LIBS quadmpc_lockstep LABELS "faults;integration" TIMEOUT 300)
+endif()

@@ -161,6 +161,9 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   std::size_t next_event = 0;
   int publish_at = -1;
   double push_until = -1.0;
+  const Event* imu_fault = nullptr;  // the IMU fault in force, if any
+  double imu_fault_until = 0.0;
+  daemon::ImuSample last_imu;  // the newest reading sent (a frozen IMU repeats it)
   bool planner_active = false;
   sim::GroundTruth truth;
   dynamics::Data kin(*model);
@@ -201,8 +204,13 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
           ++command.sequence;
           shared->commands.publish(command);
           break;
+        case Event::Kind::ImuFault:
+          imu_fault = &e;
+          imu_fault_until = t + e.duration;
+          break;
       }
     }
+    if (imu_fault != nullptr && t >= imu_fault_until) imu_fault = nullptr;
     if (push_until >= 0.0 && t >= push_until) {
       simulation.set_trunk_wrench(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
       push_until = -1.0;
@@ -211,12 +219,21 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     // Simulator: answer the previous tick's frames, step, IMU.
     lost_frames += serveAll(simulation, framesSent(loop) - lost_frames);
     const sim::StepOutputs stepped = simulation.step();
-    if (stepped.imu) {
+    const bool imu_dropped = imu_fault != nullptr && imu_fault->imu == Event::Imu::Dropout;
+    if (stepped.imu && !imu_dropped) {
       daemon::ImuMail& m = shared->imu.writeSlot();
       const sim::ImuReading& r = simulation.imu_reading();
-      m.sample.orientation = r.orientation;
-      m.sample.gyro = r.angular_velocity;
-      m.sample.accel = r.linear_acceleration;
+      const bool frozen = imu_fault != nullptr && imu_fault->imu == Event::Imu::Freeze;
+      if (!frozen) {
+        last_imu.orientation = r.orientation;
+        last_imu.gyro = r.angular_velocity;
+        last_imu.accel = r.linear_acceleration;
+      }
+      m.sample = last_imu;
+      if (imu_fault != nullptr && imu_fault->imu == Event::Imu::Spike) {
+        m.sample.gyro.array() += imu_fault->spike;
+        m.sample.accel.array() += 10.0 * imu_fault->spike;
+      }
       m.stamp_ns = now_ns;
       shared->imu.publish();
     }

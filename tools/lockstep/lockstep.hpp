@@ -26,7 +26,11 @@ namespace quadmpc::lockstep {
 
 // A scripted change at time t (simulated seconds).
 struct Event {
-  enum class Kind { Command, Push, SilenceMotor, EStop };
+  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault };
+  // ImuFault: for `duration`, the IMU sends nothing (Dropout), repeats its last reading exactly
+  // (Freeze: a hung driver), or adds `spike` to its gyro, rad/s, and 10 × spike to its
+  // accelerometer, m/s² (Spike).
+  enum class Imu { Dropout, Freeze, Spike };
   double t = 0.0;
   Kind kind = Kind::Command;
   dds::Mode mode = dds::Mode::kStand;
@@ -35,6 +39,8 @@ struct Event {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // Push: world frame, N
   double duration = 0.0;                            // Push: s
   int motor = 0;                                    // SilenceMotor: motor-table index
+  Imu imu = Imu::Dropout;                           // ImuFault
+  double spike = 0.0;                               // ImuFault Spike: rad/s
 };
 
 struct Options {

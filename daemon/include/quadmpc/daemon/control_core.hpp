@@ -54,8 +54,11 @@ struct ControlInputs {
   std::array<MotorHealth, kNumJoints> motors{};
   SafetyRequest request = SafetyRequest::None;
   bool estop = false;
-  bool solver_failure = false;     // reported by the solver thread (NaN, divergence)
-  std::int64_t imu_silent_ns = 0;  // since the newest IMU sample (0 before the first one)
+  bool solver_failure = false;  // reported by the solver thread (NaN, divergence)
+  // Since the newest IMU sample that said something new (0 before the first one): a frozen
+  // IMU, sending the same reading over and over, counts as silent.
+  std::int64_t imu_silent_ns = 0;
+  bool imu_frozen = false;  // samples still arrive, all identical to the last new one
   // Log replay (quadmpcd --replay) has no commanded torque: the motors' measured torques then
   // confirm the scheduled contacts instead.
   bool use_measured_tau = false;

@@ -133,6 +133,11 @@ class ControlLoop {
   bool listen_only_ = false;
   bool armed_ = false;   // listen-only: the StandUp request that arms the machine was issued
   ImuSample level_imu_;  // listen-only without an IMU: a level base at rest
+  // The newest IMU reading that differed from the one before it, and when it came (frozen IMU
+  // detection: a repeated reading is not a fresh one).
+  ImuSample last_new_imu_;
+  std::int64_t last_new_imu_ns_ = 0;
+  bool have_imu_ = false;
 };
 
 // The I/O thread's body: DDS participant, command and IMU inputs, status and telemetry writers,

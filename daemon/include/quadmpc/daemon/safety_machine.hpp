@@ -73,6 +73,7 @@ struct SafetyInputs {
   // The IMU has been silent for longer than its timeout (only watched while the MPC drives:
   // the joint PD of standing up and sitting down does not need it).
   std::int64_t imu_silent_ns = 0;
+  bool imu_frozen = false;  // the silence is identical samples, not missing ones (for the reason)
   bool solver_failure = false;  // NaN / divergence from the solver or the evaluator
   // False until a policy has arrived. STAND_UP then holds the standing pose under joint PD
   // instead of handing over to an MPC that does not exist (it may still sit down).
