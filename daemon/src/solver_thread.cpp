@@ -83,15 +83,15 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     const bool ok = planner->plan(*estimate, command, slot);
     pacing.solved(started, monotonicNowNs());
     const PlanStats& st = planner->stats();
-    // A NaN or Inf never reaches the control thread. The flag says whether the latest solve
-    // failed: while the MPC drives, the safety machine damps on it (and stays in DAMPING);
-    // during the stand-up it holds the handover back until a solve succeeds again.
     // The viewers' copy first: after publish() the slot belongs to the handoff again.
     if (ok && preview_period_ns > 0 && started - last_preview_ns >= preview_period_ns) {
       shared.plan_preview.writeSlot().copyFrom(slot);
       shared.plan_preview.publish();
       last_preview_ns = started;
     }
+    // A NaN or Inf never reaches the control thread. The flag says whether the latest solve
+    // failed: while the MPC drives, the safety machine damps on it (and stays in DAMPING);
+    // during the stand-up it holds the handover back until a solve succeeds again.
     if (ok) shared.policy.handoff.publish();
     shared.policy.solver_failure.store(!ok);
     r.seq = st.seq;

@@ -4,6 +4,16 @@
 
 namespace quadmpc::dds {
 
+msg::Point to_point(const std::array<double, 3>& p) noexcept {
+  return {p[0], p[1], p[2]};
+}
+msg::Vector3 to_vector(const std::array<double, 3>& v) noexcept {
+  return {v[0], v[1], v[2]};
+}
+msg::Quaternion to_quaternion(const std::array<double, 4>& wxyz) noexcept {
+  return {wxyz[1], wxyz[2], wxyz[3], wxyz[0]};
+}
+
 msg::Time to_time(std::int64_t ns) noexcept {
   // builtin_interfaces/Time keeps nanosec in [0, 1e9), also for times before the epoch.
   std::int64_t sec = ns / 1'000'000'000;

@@ -48,9 +48,7 @@ Qos Qos::command() {
   return qos;
 }
 Qos Qos::viewer() {
-  Qos qos;
-  qos.reliable().keep_last(1).volatile_durability();
-  return qos;
+  return command();  // the same profile, asked for by RViz2 instead of `ros2 topic pub`
 }
 Qos Qos::latched() {
   Qos qos;

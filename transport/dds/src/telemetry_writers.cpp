@@ -6,18 +6,6 @@
 
 namespace quadmpc::dds {
 
-namespace {
-msg::Quaternion to_quaternion(const std::array<double, 4>& wxyz) {
-  return {wxyz[1], wxyz[2], wxyz[3], wxyz[0]};
-}
-msg::Point to_point(const std::array<double, 3>& p) {
-  return {p[0], p[1], p[2]};
-}
-msg::Vector3 to_vector(const std::array<double, 3>& v) {
-  return {v[0], v[1], v[2]};
-}
-}  // namespace
-
 JointStateWriter::JointStateWriter(const Participant& participant, std::vector<std::string> names)
     : topic_(participant, topics::kJointStates),
       writer_(participant, topic_, Qos::telemetry()),

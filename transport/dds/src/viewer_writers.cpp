@@ -7,14 +7,6 @@
 namespace quadmpc::dds {
 namespace {
 
-msg::Point to_point(const std::array<double, 3>& p) {
-  return {p[0], p[1], p[2]};
-}
-
-msg::Quaternion to_quaternion(const std::array<double, 4>& wxyz) {
-  return {wxyz[1], wxyz[2], wxyz[3], wxyz[0]};
-}
-
 // visualization_msgs/Marker constants.
 constexpr std::int32_t kLineStrip = 4, kSphereList = 7, kAdd = 0;
 
@@ -55,7 +47,7 @@ Status TransformWriter::publish(std::int64_t stamp_ns, std::span<const FrameTran
     s.header.stamp = to_time(stamp_ns);
     s.header.frame_id = borrow(t.parent);
     s.child_frame_id = borrow(t.child);
-    s.transform.translation = {t.translation[0], t.translation[1], t.translation[2]};
+    s.transform.translation = to_vector(t.translation);
     s.transform.rotation = to_quaternion(t.rotation_wxyz);
   }
   msg::TFMessage m;
@@ -84,10 +76,9 @@ Status PlanViewWriter::publish(std::int64_t stamp_ns, double dt, std::span<const
     base_points_[k] = to_point(knot.base_position);
     for (std::size_t foot = 0; foot < 4; ++foot) {
       foot_points_[foot][k] = to_point(knot.feet[foot]);
-      // A foothold: where a foot stands at knot 0 or touches down later in the horizon.
-      const bool stance = (knot.contact_mask >> foot) & 1u;
-      const bool was_stance = k > 0 && ((knots[k - 1].contact_mask >> foot) & 1u);
-      if (stance && !was_stance) footholds_.push_back(to_point(knot.feet[foot]));
+      const std::uint8_t previous = k > 0 ? knots[k - 1].contact_mask : 0;
+      if (startsStance(previous, knot.contact_mask, static_cast<int>(foot)))
+        footholds_.push_back(to_point(knot.feet[foot]));
     }
   }
   msg::Path path;

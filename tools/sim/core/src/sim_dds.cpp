@@ -7,6 +7,7 @@
 #include <span>
 
 #include "quadmpc/dds/conversions.hpp"
+#include "quadmpc/dds/telemetry_writers.hpp"
 #include "quadmpc/dds/topic_names.hpp"
 
 namespace quadmpc::sim {
@@ -141,10 +142,9 @@ void ControllerStatusListener::takePlan(std::int64_t now_ns) {
     report_.plan_base.emplace_back(p.x, p.y, p.z);
     if (contacts.size() != poses.size() || feet.size() != 4 * poses.size()) continue;
     for (std::size_t foot = 0; foot < 4; ++foot) {
-      const bool stance = (contacts[k] >> foot) & 1u;
-      const bool was_stance = k > 0 && ((contacts[k - 1] >> foot) & 1u);
       const auto& f = feet[4 * k + foot];
-      if (stance && !was_stance) report_.plan_footholds.emplace_back(f.x, f.y, f.z);
+      if (dds::startsStance(k > 0 ? contacts[k - 1] : 0, contacts[k], static_cast<int>(foot)))
+        report_.plan_footholds.emplace_back(f.x, f.y, f.z);
     }
   }
 }

@@ -44,8 +44,8 @@ SecuritySettings securityFromEnvironment(const std::string& default_enclave) {
 
 SecuritySettings securityFromCommandLine(const std::string& keystore, const std::string& enclave,
                                          const std::string& default_enclave) {
-  SecuritySettings s = securityFromEnvironment(enclave.empty() ? default_enclave : enclave);
-  if (!enclave.empty()) s.enclave = enclave;
+  SecuritySettings s = securityFromEnvironment(default_enclave);
+  if (!enclave.empty()) s.enclave = enclave;  // the option wins over ROS_SECURITY_ENCLAVE_OVERRIDE
   if (keystore.empty() && enclave.empty()) return s;
   s.source = "--keystore/--enclave";
   s.enable = true;

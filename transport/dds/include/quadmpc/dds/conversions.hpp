@@ -14,6 +14,10 @@
 namespace quadmpc::dds {
 
 msg::Time to_time(std::int64_t ns) noexcept;
+// Plain arrays as geometry_msgs values; quaternions are given w first, as Eigen prints them.
+msg::Point to_point(const std::array<double, 3>& p) noexcept;
+msg::Vector3 to_vector(const std::array<double, 3>& v) noexcept;
+msg::Quaternion to_quaternion(const std::array<double, 4>& wxyz) noexcept;
 std::int64_t to_nanoseconds(const msg::Time& time) noexcept;
 
 TwistRequest to_request(const msg::Twist& twist) noexcept;

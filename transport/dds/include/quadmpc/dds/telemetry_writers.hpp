@@ -57,6 +57,12 @@ struct PlanKnot {
   std::uint8_t contact_mask = 0;                // bit i: foot i in contact
 };
 
+// Whether `foot` starts a stance at a knot with contacts `mask`, after a knot with `previous`
+// (0 before knot 0): the plan's footholds, where a foot stands now or touches down later.
+inline bool startsStance(std::uint8_t previous, std::uint8_t mask, int foot) noexcept {
+  return ((mask >> foot) & 1u) != 0 && ((previous >> foot) & 1u) == 0;
+}
+
 class PlanWriter {
  public:
   PlanWriter(const Participant& participant, std::string frame_id);
