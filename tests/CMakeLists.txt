@@ -58,8 +58,14 @@ add_subdirectory(replay)
 
 # tools/demo-report: its numbers against a synthetic run, its figures (matplotlib), and the
 # report without matplotlib.
+# Debian's python3-matplotlib serves /usr/bin/python3 only: a pyenv or venv python3 first on PATH
+# (CI machines have one) cannot import it.
+find_program(QUADMPC_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT QUADMPC_DEBIAN_PYTHON)
+  set(QUADMPC_DEBIAN_PYTHON python3)
+endif()
 add_test(NAME tools.demo_report
-  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/tools/demo_report/test_demo_report.py)
+  COMMAND ${QUADMPC_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/tools/demo_report/test_demo_report.py)
 set_tests_properties(tools.demo_report PROPERTIES LABELS "unit;demo-report" TIMEOUT 120)
 
 # The executables the tsan preset runs: `cmake --build build/tsan --target threading_tests`.
