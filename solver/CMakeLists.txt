@@ -6,7 +6,9 @@ quadmpc_add_library(solver
     src/action.cpp
     src/action_lq.cpp
     src/activation.cpp
+    src/activation_augmented_lagrangian.cpp
     src/box_qp.cpp
+    src/constraint_set.cpp
     src/cost.cpp
     src/cost_sum.cpp
     src/dense_kernels.cpp
@@ -16,10 +18,12 @@ quadmpc_add_library(solver
     src/integrated_euler.cpp
     src/integrated_rk4.cpp
     src/residual.cpp
+    src/residual_linear.cpp
     src/shooting_problem.cpp
     src/solver_box_fddp.cpp
     src/solver_ddp.cpp
     src/solver_fddp.cpp
+    src/solver_proxddp.cpp
     src/state.cpp
     src/transition_products.cpp
     src/warm_start.cpp

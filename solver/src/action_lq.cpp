@@ -21,28 +21,70 @@ int checkedStateSize(const LinearQuadraticTerms& t) {
 
 }  // namespace
 
-ActionModelLQ::ActionModelLQ(LinearQuadraticTerms terms)
+ActionDataLQ::ActionDataLQ(const ActionModelLQ& model)
+    : ActionDataAbstract(model),
+      Qx_half(Eigen::VectorXd::Zero(model.state().ndx())),
+      Ru(Eigen::VectorXd::Zero(model.nu())) {
+  if (model.extra() != nullptr) {
+    extra = model.extra()->createData(&shared);
+    constraints = extra->constraints;
+  }
+}
+
+ActionModelLQ::ActionModelLQ(LinearQuadraticTerms terms, std::shared_ptr<CostSum> extra)
     : ActionModelAbstract(std::make_shared<StateVector>(checkedStateSize(terms)),
                           static_cast<int>(terms.B.cols())),
-      terms_(std::move(terms)) {}
+      terms_(std::move(terms)),
+      extra_(std::move(extra)) {
+  if (extra_ && (extra_->nu() != nu() || extra_->state().ndx() != state().ndx())) {
+    throw std::invalid_argument("ActionModelLQ: the extra terms' dimensions disagree");
+  }
+}
+
+std::shared_ptr<ActionDataAbstract> ActionModelLQ::createData() const {
+  return std::make_shared<ActionDataLQ>(*this);
+}
+
+void ActionModelLQ::addExtra(ActionDataAbstract& data, ConstVectorRef x, ConstVectorRef u) const {
+  if (!extra_) return;
+  CostSumData& e = *static_cast<ActionDataLQ&>(data).extra;
+  extra_->calc(e, x, u);
+  data.cost += e.cost;
+}
+
+void ActionModelLQ::addExtraDerivatives(ActionDataAbstract& data, ConstVectorRef x,
+                                        ConstVectorRef u) const {
+  if (!extra_) return;
+  CostSumData& e = *static_cast<ActionDataLQ&>(data).extra;
+  extra_->calcDiff(e, x, u);
+  data.Lx += e.Lx;
+  data.Lu += e.Lu;
+  data.Lxx += e.Lxx;
+  data.Luu += e.Luu;
+  data.Lxu += e.Lxu;
+}
 
 void ActionModelLQ::calc(ActionDataAbstract& data, ConstVectorRef x, ConstVectorRef u) const {
   const auto& t = terms_;
   data.xnext = t.c;
   data.xnext.noalias() += t.A * x;
   data.xnext.noalias() += t.B * u;
-  // Lx/Lu serve as scratch (calcDiff overwrites them): cost = xᵀ(½Qx + Nu) + ½uᵀRu + qᵀx + rᵀu.
-  data.Lx.noalias() = t.Q * x;
-  data.Lx *= 0.5;
-  data.Lx.noalias() += t.N * u;
-  data.Lu.noalias() = t.R * u;
-  data.cost = x.dot(data.Lx) + 0.5 * u.dot(data.Lu) + t.q.dot(x) + t.r.dot(u);
+  // cost = xᵀ(½Qx + Nu) + ½uᵀRu + qᵀx + rᵀu.
+  auto& d = static_cast<ActionDataLQ&>(data);
+  d.Qx_half.noalias() = t.Q * x;
+  d.Qx_half *= 0.5;
+  d.Qx_half.noalias() += t.N * u;
+  d.Ru.noalias() = t.R * u;
+  data.cost = x.dot(d.Qx_half) + 0.5 * u.dot(d.Ru) + t.q.dot(x) + t.r.dot(u);
+  addExtra(data, x, u);
 }
 
 void ActionModelLQ::calc(ActionDataAbstract& data, ConstVectorRef x) const {
   data.xnext = x;
-  data.Lx.noalias() = terms_.Q * x;
-  data.cost = 0.5 * x.dot(data.Lx) + terms_.q.dot(x);
+  auto& d = static_cast<ActionDataLQ&>(data);
+  d.Qx_half.noalias() = terms_.Q * x;
+  data.cost = 0.5 * x.dot(d.Qx_half) + terms_.q.dot(x);
+  addExtra(data, x, zeroControl());
 }
 
 void ActionModelLQ::calcDiff(ActionDataAbstract& data, ConstVectorRef x, ConstVectorRef u) const {
@@ -58,6 +100,7 @@ void ActionModelLQ::calcDiff(ActionDataAbstract& data, ConstVectorRef x, ConstVe
   data.Lxx = t.Q;
   data.Luu = t.R;
   data.Lxu = t.N;
+  addExtraDerivatives(data, x, u);
 }
 
 void ActionModelLQ::calcDiff(ActionDataAbstract& data, ConstVectorRef x) const {
@@ -67,6 +110,11 @@ void ActionModelLQ::calcDiff(ActionDataAbstract& data, ConstVectorRef x) const {
   data.Lx.noalias() += terms_.Q * x;
   data.Lu.setZero();
   data.Lxx = terms_.Q;
+  data.Luu.setZero();
+  data.Lxu.setZero();
+  addExtraDerivatives(data, x, zeroControl());
+  // A terminal knot has no control: the extra terms' u parts do not apply.
+  data.Lu.setZero();
   data.Luu.setZero();
   data.Lxu.setZero();
 }

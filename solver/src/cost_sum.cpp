@@ -21,7 +21,12 @@ CostSumData::CostSumData(const CostSum& model, DataCollectorAbstract* shared,
   Luu = Eigen::MatrixXd::Zero(nu, nu);
   Lxu = Eigen::MatrixXd::Zero(ndx, nu);
   terms.reserve(static_cast<std::size_t>(model.size()));
-  for (int i = 0; i < model.size(); ++i) terms.push_back(model.term(i).cost->createData(shared));
+  for (int i = 0; i < model.size(); ++i) {
+    terms.push_back(model.term(i).cost->createData(shared));
+    if (model.term(i).constraint) {
+      constraints.push_back(static_cast<ConstraintData*>(terms.back()->activation.get()));
+    }
+  }
 }
 
 CostSum::CostSum(std::shared_ptr<const StateAbstract> state, int nu)
@@ -38,6 +43,31 @@ int CostSum::addTerm(const std::string& name, std::shared_ptr<CostModelResidual>
   }
   terms_.push_back(Term{name, std::move(cost), weight, active});
   return size() - 1;
+}
+
+int CostSum::addConstraint(const std::string& name, std::shared_ptr<ResidualModelAbstract> residual,
+                           ConstraintSet set, double mu_default, bool active) {
+  if (!residual) throw std::invalid_argument("CostSum: null residual '" + name + "'");
+  if (residual->nr() != set.nr()) {
+    throw std::invalid_argument("CostSum: constraint '" + name +
+                                "': residual and set sizes differ");
+  }
+  auto activation = std::make_shared<ActivationAugmentedLagrangian>(std::move(set), mu_default);
+  const int index = addTerm(
+      name, std::make_shared<CostModelResidual>(std::move(residual), activation), 1.0, active);
+  terms_.back().constraint = true;
+  return index;
+}
+
+int CostSum::constraintCount() const {
+  return static_cast<int>(
+      std::count_if(terms_.begin(), terms_.end(), [](const Term& t) { return t.constraint; }));
+}
+
+ActivationAugmentedLagrangian& CostSum::constraintActivation(int index) const {
+  const Term& t = term(index);
+  if (!t.constraint) throw std::invalid_argument("CostSum: '" + t.name + "' is not a constraint");
+  return static_cast<ActivationAugmentedLagrangian&>(t.cost->activation());
 }
 
 int CostSum::termIndex(std::string_view name) const {
@@ -57,7 +87,16 @@ void CostSum::calc(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const 
   data.cost = 0.0;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     const Term& t = terms_[i];
-    if (!t.active) continue;
+    if (!t.active) {
+      if (t.constraint) {
+        // Reads as satisfied, so the solver's multiplier updates and reports skip it.
+        ActivationData& a = *data.terms[i]->activation;
+        a.a = 0.0;
+        a.Ar.setZero();
+        static_cast<ConstraintData&>(a).violation = 0.0;
+      }
+      continue;
+    }
     t.cost->calc(*data.terms[i], x, u);
     data.cost += t.weight * data.terms[i]->cost;
   }

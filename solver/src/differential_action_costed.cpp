@@ -9,7 +9,9 @@ DifferentialActionDataCosted::DifferentialActionDataCosted(
     : DifferentialActionDataAbstract(model),
       dynamics(model.dynamics().createData()),
       costs(model.costs().createData(dynamics.get(),
-                                     CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {}
+                                     CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {
+  constraints = costs->constraints;
+}
 
 DifferentialActionModelCosted::DifferentialActionModelCosted(
     std::shared_ptr<const DifferentialDynamicsAbstract> dynamics, std::shared_ptr<CostSum> costs)

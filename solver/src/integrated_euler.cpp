@@ -42,6 +42,7 @@ IntegratedActionDataEuler::IntegratedActionDataEuler(const IntegratedActionModel
   // The differential data works in this knot's scratch (model.reserveScratch reserved its
   // entries there), not in one of its own.
   differential->lendScratch(*scratch);
+  constraints = differential->constraints;
 }
 
 void IntegratedActionModelEuler::reserveScratch(Scratch& scratch) const {

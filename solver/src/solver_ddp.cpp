@@ -115,8 +115,11 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
   stop_reason_ = StopReason::kMaxIterations;
   bool recalc = true;
   bool first = true;
+  beginSolve();
   while (iter_ < maxiter) {
     bool factorized = false;
+    // At most one change of the objective (a constrained solver's outer step) an iteration.
+    bool outer_step_taken = false;
     while (!factorized) {
       if (recalc) {
         evaluateDerivatives(first);
@@ -132,10 +135,23 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
         if (xreg_ >= reg_max) {
           stop_reason_ = StopReason::kRegularizationLimit;
           timings_.total = secondsSince(start);
+          endSolve();
           return false;
+        }
+      } else if (!outer_step_taken) {
+        const OuterStep outer = afterBackwardPass();
+        if (outer == OuterStep::kConverged) {
+          stop_reason_ = StopReason::kConverged;
+          break;
+        }
+        if (outer == OuterStep::kObjectiveChanged) {
+          outer_step_taken = true;
+          factorized = false;
+          recalc = first = true;
         }
       }
     }
+    if (stop_reason_ == StopReason::kConverged) break;
     recalc = lineSearch();
     if (steplength_ > th_stepdec) decreaseRegularization();
     ++iter_;
@@ -156,6 +172,7 @@ bool SolverDDP::solveInPlace(int maxiter, bool is_feasible, double reg_init) {
   // After an accepted step the knots' data hold calc at the new trajectory: refresh the gaps so
   // gapNorm() describes the trajectory returned, not the one the last iteration started from.
   if (recalc) computeGaps();
+  endSolve();
   timings_.total = secondsSince(start);
   return stop_reason_ == StopReason::kConverged;
 }

@@ -34,3 +34,7 @@ quadmpc_add_gtest(solver_multibody_shared_scratch_test SOURCES multibody_shared_
   LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_multibody_gauss_newton_test SOURCES multibody_gauss_newton_test.cpp
   LIBS quadmpc::solver)
+# ProxDDP (constraints by the proximal method of multipliers).
+quadmpc_add_gtest(solver_proxddp_lq_test SOURCES proxddp_lq_test.cpp LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_proxddp_robustness_test SOURCES proxddp_robustness_test.cpp
+  LIBS quadmpc::solver)

@@ -27,6 +27,7 @@ DifferentialActionDataContactFwdDynamics::DifferentialActionDataContactFwdDynami
       costs(
           model.costs().createData(&multibody, CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {
   multibody.contacts = &model.contacts();
+  constraints = costs->constraints;
 }
 
 DifferentialActionModelContactFwdDynamics::DifferentialActionModelContactFwdDynamics(

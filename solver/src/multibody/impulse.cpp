@@ -21,6 +21,7 @@ ActionDataImpulse::ActionDataImpulse(const ActionModelImpulse& model)
       costs(
           model.costs().createData(&multibody, CostDerivativeTargets{&Lx, &Lu, &Lxx, &Luu, &Lxu})) {
   multibody.contacts = &model.impulses();
+  constraints = costs->constraints;
 }
 
 void ActionModelImpulse::reserveScratch(Scratch& scratch) const {

@@ -3,6 +3,7 @@
 // many knots and threads; every knot owns one ActionDataAbstract with all its work space
 // preallocated, so calc/calcDiff never allocate.
 #include <memory>
+#include <vector>
 
 #include "quadmpc/solver/derivative_support.hpp"
 #include "quadmpc/solver/scratch.hpp"
@@ -11,6 +12,7 @@
 namespace quadmpc::solver {
 
 class ActionModelAbstract;
+struct ConstraintData;
 
 // Factored form of the transition Jacobians of a second-order step x⁺ = x ⊕ δ(x, u) with
 //   δ = [c·v + hq·a; hv·a],  a = a(x, u) of size nv  (symplectic Euler: c = dt, hq = dt², hv = dt):
@@ -54,6 +56,9 @@ struct ActionDataAbstract : ScratchBinding {
   // Where Lx … Lxu may be nonzero after calcDiff (zero elsewhere): everywhere unless the model
   // knows better (the Euler step of a cost sum), so that readers can skip the rest.
   DerivativeSupport cost_support;
+  // The knot's constraints (augmented-Lagrangian terms of its cost sums), filled at createData
+  // by models that have them; ProxDDP reads and sets their multipliers through these.
+  std::vector<ConstraintData*> constraints;
 };
 
 class ActionModelAbstract {
@@ -73,6 +78,10 @@ class ActionModelAbstract {
   virtual void calcAndDiff(ActionDataAbstract& data, ConstVectorRef x) const;
 
   virtual std::shared_ptr<ActionDataAbstract> createData() const;
+  // How the knot's cost weighs its constraint terms as a running knot: the Euler step's dt (its
+  // cost is the rate's integral), 1 for discrete models. ProxDDP scales μ by it so that every
+  // knot sees the same penalty, and reports the multipliers times it (the KKT multipliers).
+  virtual double constraintWeight() const { return 1.0; }
   // Adds the entries the model's calls get() from their data's scratch (set-up, allocates).
   // Models without work space shared between knots do nothing.
   virtual void reserveScratch(Scratch& scratch) const;

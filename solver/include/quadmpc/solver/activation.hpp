@@ -9,6 +9,7 @@
 namespace quadmpc::solver {
 
 struct ActivationData {
+  virtual ~ActivationData() = default;
   explicit ActivationData(int nr) : Ar(Eigen::VectorXd::Zero(nr)), Arr(Eigen::VectorXd::Zero(nr)) {}
   double a = 0.0;
   Eigen::VectorXd Ar;   // ∂a/∂r
@@ -21,7 +22,8 @@ class ActivationModelAbstract {
   virtual ~ActivationModelAbstract() = default;
   virtual void calc(ActivationData& data, ConstVectorRef r) const = 0;
   virtual void calcDiff(ActivationData& data, ConstVectorRef r) const = 0;
-  std::unique_ptr<ActivationData> createData() const {
+  // Activations that keep per-knot state (the augmented Lagrangian's multipliers) extend it.
+  virtual std::unique_ptr<ActivationData> createData() const {
     return std::make_unique<ActivationData>(nr_);
   }
   int nr() const { return nr_; }

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "quadmpc/solver/activation_augmented_lagrangian.hpp"
 #include "quadmpc/solver/cost.hpp"
 
 namespace quadmpc::solver {
@@ -49,6 +50,10 @@ struct CostSumData {
   Eigen::MatrixXd& Luu;
   Eigen::MatrixXd& Lxu;
   std::vector<std::unique_ptr<CostData>> terms;
+  // The activation data of the constraint terms, in term order (set-up; the solver's view of the
+  // knot's multipliers). An inactive constraint's data reads as satisfied: zero ν̂, violation
+  // and value.
+  std::vector<ConstraintData*> constraints;
   // Where the sums may be nonzero: the union of the supports of the terms the last calcDiff
   // added (nothing before the first). The next calcDiff assigns its own union rather than adding
   // to zeros, and zeroes beforehand only if that would leave part of this unwritten.
@@ -62,6 +67,7 @@ class CostSum {
     std::shared_ptr<CostModelResidual> cost;
     double weight;
     bool active;
+    bool constraint = false;  // an augmented-Lagrangian term (addConstraint), weight 1
   };
 
   CostSum(std::shared_ptr<const StateAbstract> state, int nu);
@@ -69,6 +75,16 @@ class CostSum {
   // Set-up only (allocates). Throws on a duplicate name or mismatched dimensions.
   int addTerm(const std::string& name, std::shared_ptr<CostModelResidual> cost, double weight,
               bool active = true);
+
+  // A constraint residual ∈ set, as the augmented-Lagrangian term of
+  // activation_augmented_lagrangian.hpp (weight 1): ProxDDP updates its multipliers and μ; other
+  // solvers see the penalty 1/(2·mu_default)·dist²(r, set). Set-up only; throws like addTerm.
+  int addConstraint(const std::string& name, std::shared_ptr<ResidualModelAbstract> residual,
+                    ConstraintSet set, double mu_default, bool active = true);
+  int constraintCount() const;  // terms added by addConstraint
+  // The augmented-Lagrangian activation of constraint term `index` (its set's bounds change in
+  // place). Throws when the term is not a constraint.
+  ActivationAugmentedLagrangian& constraintActivation(int index) const;
 
   int termIndex(std::string_view name) const;  // -1 when absent
   Term& term(int index) { return terms_.at(static_cast<std::size_t>(index)); }

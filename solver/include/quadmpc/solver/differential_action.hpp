@@ -3,6 +3,7 @@
 // calc gives the acceleration a = f(x, u) (nv) and the cost rate l(x, u); calcDiff their
 // derivatives on the state manifold. Integrated action models turn it into a discrete knot.
 #include <memory>
+#include <vector>
 
 #include "quadmpc/solver/data_collector.hpp"
 #include "quadmpc/solver/derivative_support.hpp"
@@ -12,6 +13,7 @@
 namespace quadmpc::solver {
 
 class DifferentialActionModelAbstract;
+struct ConstraintData;
 
 // Work space as in ActionDataAbstract: owned until an integrator's data lends its own (the
 // integrator sets scratch before every call, since a ShootingProblem may lend it another).
@@ -32,6 +34,8 @@ struct DifferentialActionDataAbstract : DataCollectorAbstract, ScratchBinding {
   // Where Lx … Lxu may be nonzero after calcDiff (zero elsewhere): everywhere unless the model
   // knows better (a cost sum's union of term supports).
   DerivativeSupport cost_support;
+  // As ActionDataAbstract::constraints.
+  std::vector<ConstraintData*> constraints;
 };
 
 class DifferentialActionModelAbstract {

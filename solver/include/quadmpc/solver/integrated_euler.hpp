@@ -40,6 +40,8 @@ class IntegratedActionModelEuler final : public ActionModelAbstract {
   void reserveScratch(Scratch& scratch) const override;
 
   double dt() const { return dt_; }
+  // The cost is the rate's integral l·dt, constraint terms included.
+  double constraintWeight() const override { return dt_; }
   void setDt(double dt);
   const DifferentialActionModelAbstract& differential() const { return *differential_; }
 

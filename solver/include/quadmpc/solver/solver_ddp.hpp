@@ -109,6 +109,20 @@ class SolverDDP {
   // Trial rollout with step α; fills xs_try_, us_try_, cost_try_. False on NaN/inf.
   virtual bool forwardPass(double alpha);
 
+  // Hooks of constrained solvers (SolverProxDDP); the defaults do nothing.
+  enum class OuterStep {
+    kNone,              // go on with the line search
+    kObjectiveChanged,  // the objective changed at the current point: evaluate and factor again
+    kConverged          // stop here
+  };
+  virtual void beginSolve() {}
+  // After each successful backward pass, before the line search.
+  virtual OuterStep afterBackwardPass() { return OuterStep::kNone; }
+  virtual void endSolve() {}
+  // Evaluates the knots at xs_/us_ (calc too when first: otherwise the accepted trial's values
+  // are there already) and the gaps.
+  virtual void evaluateDerivatives(bool first);
+
   bool tryStep(double alpha, double& dV);
   void acceptTrial(bool feasible);
   bool backwardPass();
@@ -117,7 +131,6 @@ class SolverDDP {
   void computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next);
   // Vxx_f_[i] = Vxx·f̄ and the gap correction Vx += Vxx·f̄ of knot i (Vxx final).
   void addGapTerm(std::size_t i);
-  void evaluateDerivatives(bool first);
   void computeGaps();
   void increaseRegularization();
   void decreaseRegularization();
