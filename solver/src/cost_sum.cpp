@@ -24,7 +24,9 @@ CostSumData::CostSumData(const CostSum& model, DataCollectorAbstract* shared,
   for (int i = 0; i < model.size(); ++i) {
     terms.push_back(model.term(i).cost->createData(shared));
     if (model.term(i).constraint) {
-      constraints.push_back(static_cast<ConstraintData*>(terms.back()->activation.get()));
+      auto* c = static_cast<ConstraintData*>(terms.back()->activation.get());
+      c->residual = terms.back()->residual.get();
+      constraints.push_back(c);
     }
   }
 }

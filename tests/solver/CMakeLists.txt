@@ -38,3 +38,5 @@ quadmpc_add_gtest(solver_multibody_gauss_newton_test SOURCES multibody_gauss_new
 quadmpc_add_gtest(solver_proxddp_lq_test SOURCES proxddp_lq_test.cpp LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_proxddp_robustness_test SOURCES proxddp_robustness_test.cpp
   LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_constraint_activation_test SOURCES constraint_activation_test.cpp
+  LIBS quadmpc::solver)

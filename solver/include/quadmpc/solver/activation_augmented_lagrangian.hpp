@@ -14,11 +14,19 @@
 
 namespace quadmpc::solver {
 
+struct ResidualData;
+
 struct ConstraintData : ActivationData {
-  ConstraintData(int nr, double mu_default);
+  ConstraintData(int nr, double mu_default, const ConstraintSet& set);
   Eigen::VectorXd estimate;  // ν_e (nr): the outer loop's multiplier estimate
   double mu;                 // penalty parameter (> 0)
   double violation = 0.0;    // max over rows of |r − Π_C(r)| at the last calc
+  // false: the constraint is evaluated (residual, Jacobians, violation) but adds nothing to the
+  // cost (a = 0, ν̂ = 0), for a solver that handles it outside the knot (the Ipopt cross-check).
+  bool in_cost = true;
+  const ConstraintSet* set;  // the model's
+  // The residual's data (r, Rx, Ru at the last calc/calcDiff), bound by the cost sum.
+  const ResidualData* residual = nullptr;
   // Ar is the multiplier ν̂ after calc.
   const Eigen::VectorXd& multiplier() const { return Ar; }
 };
