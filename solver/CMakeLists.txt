@@ -8,6 +8,7 @@ quadmpc_add_library(solver
     src/activation.cpp
     src/activation_augmented_lagrangian.cpp
     src/box_qp.cpp
+    src/constraint_report.cpp
     src/constraint_set.cpp
     src/cost.cpp
     src/cost_sum.cpp

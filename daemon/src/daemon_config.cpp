@@ -409,6 +409,42 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("rate_hz", v.rate_hz, 1.0, 1000.0);
     s.number("max_duty_cycle", v.max_duty_cycle, 0.1, 1.0);
     s.number("friction_coefficient", v.friction_coefficient, 0.01, 5.0);
+    std::string method = toString(v.method);
+    s.text("method", method);
+    if (const auto m = solverMethodFromString(method)) {
+      v.method = *m;
+    } else {
+      errors.push_back(
+          fmt::format("{}: solver.method: '{}' is not fddp, box-fddp or proxddp", file, method));
+    }
+    {
+      Section k(s.child("constraints"), "solver.constraints", file, errors);
+      auto& kc = v.constraints;
+      k.integer("cone_facets", kc.cone_facets, 3, 64);
+      k.number("min_normal_force", kc.min_normal_force, 0.0, 1e4);
+      k.boolean("torque_limits", kc.torque_limits);
+      k.boolean("velocity_limits", kc.velocity_limits);
+      k.boolean("swing_clearance", kc.swing_clearance);
+      k.rejectUnknown();
+    }
+    {
+      Section p(s.child("proxddp"), "solver.proxddp", file, errors);
+      auto& pc = v.proxddp;
+      p.number("mu_init", pc.mu_init, 1e-12, 1e3);
+      p.number("mu_min", pc.mu_min, 1e-12, 1e3);
+      p.number("mu_update_factor", pc.mu_update_factor, 1e-6, 0.99);
+      p.number("primal_tolerance", pc.primal_tolerance, 1e-12, 1e3);
+      p.number("dual_tolerance", pc.dual_tolerance, 1e-12, 1e6);
+      p.boolean("update_multipliers_at_exit", pc.update_multipliers_at_exit);
+      p.number("multiplier_limit", pc.multiplier_limit, 0.0, 1e12);
+      p.number("multiplier_step", pc.multiplier_step, 0.0, 1.0);
+      p.number("dual_gate", pc.dual_gate, 0.0, 1e30);
+      p.rejectUnknown();
+      if (pc.mu_min > pc.mu_init) {
+        errors.push_back(fmt::format("{}: solver.proxddp.mu_min ({}) exceeds mu_init ({})", file,
+                                     pc.mu_min, pc.mu_init));
+      }
+    }
     Section w(s.child("weights"), "solver.weights", file, errors);
     auto& ww = v.weights;
     w.number("base_position", ww.base_position, 0.0);
@@ -619,6 +655,25 @@ RobotBinding bindToModel(const DaemonConfig& c, const dynamics::Model& model,
       errors.push_back(fmt::format("{}: robot.feet: '{}' is not a frame of the URDF", file, foot));
   }
   return b;
+}
+
+std::optional<SolverMethod> solverMethodFromString(const std::string& name) {
+  if (name == "fddp") return SolverMethod::kFddp;
+  if (name == "box-fddp") return SolverMethod::kBoxFddp;
+  if (name == "proxddp") return SolverMethod::kProxDdp;
+  return std::nullopt;
+}
+
+const char* toString(SolverMethod method) {
+  switch (method) {
+    case SolverMethod::kFddp:
+      return "fddp";
+    case SolverMethod::kBoxFddp:
+      return "box-fddp";
+    case SolverMethod::kProxDdp:
+      return "proxddp";
+  }
+  return "?";
 }
 
 DaemonConfig loadDaemonConfig(const std::string& path,

@@ -8,6 +8,7 @@
 
 #include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
+#include "quadmpc/solver/constraint_report.hpp"
 
 namespace quadmpc::daemon {
 namespace {
@@ -81,7 +82,14 @@ solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj
   out.w_force = w.contact_force;
   out.w_swing = w.swing_foot;
   out.w_cone = w.friction_cone;
+  // Box-FDDP clamps the torques to the model's bounds; the other methods ignore them.
   out.torque_bounds = true;
+  const SolverConstraintConfig& k = s.constraints;
+  out.cone_facets = k.cone_facets;
+  out.min_normal_force = k.min_normal_force;
+  out.torque_limits = k.torque_limits;
+  out.velocity_limits = k.velocity_limits;
+  out.swing_clearance = k.swing_clearance;
   return out;
 }
 
@@ -140,13 +148,43 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
   problem_ = std::make_unique<solver::LocomotionProblem>(model_, x_nominal,
                                                          locomotionSettings(config, model_->nj()));
   problem_->problem()->setThreads(config.solver.threads);
-  solver_ = std::make_unique<solver::SolverBoxFDDP>(problem_->problem());
+  switch (config.solver.method) {
+    case SolverMethod::kFddp:
+      solver_ = std::make_unique<solver::SolverFDDP>(problem_->problem());
+      break;
+    case SolverMethod::kBoxFddp:
+      solver_ = std::make_unique<solver::SolverBoxFDDP>(problem_->problem());
+      break;
+    case SolverMethod::kProxDdp: {
+      auto prox = std::make_unique<solver::SolverProxDDP>(problem_->problem());
+      const ProxDdpConfig& pc = config.solver.proxddp;
+      prox->mu_init = pc.mu_init;
+      prox->mu_min = pc.mu_min;
+      prox->mu_update_factor = pc.mu_update_factor;
+      prox->primal_tolerance = pc.primal_tolerance;
+      prox->dual_tolerance = pc.dual_tolerance;
+      prox->update_multipliers_at_exit = pc.update_multipliers_at_exit;
+      prox->multiplier_limit = pc.multiplier_limit;
+      prox->multiplier_step = pc.multiplier_step;
+      prox->mpc_dual_gate = pc.dual_gate;
+      prox->resetMultipliers();
+      proxddp_ = prox.get();
+      solver_ = std::move(prox);
+      break;
+    }
+  }
   shifter_ = std::make_unique<solver::SolutionShifter>(problem_->state());
   const int nx = model_->nq + model_->nv, ndx = 2 * model_->nv, nu = model_->nj();
   previous_ = solver::TimedSolution(knots_, nx, ndx, nu);
   shifted_ = solver::TimedSolution(knots_, nx, ndx, nu);
   previous_.dts.assign(static_cast<std::size_t>(knots_), dt_);
   shifted_.dts.assign(static_cast<std::size_t>(knots_), dt_);
+}
+
+void MpcPlanner::resetMultipliers() {
+  proxddp_->resetMultipliers();
+  multiplier_shift_carry_ = 0.0;
+  multiplier_shift_total_ = 0;
 }
 
 void MpcPlanner::reset() {
@@ -296,8 +334,23 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
     // 1e118 at a q12 stand → walk); they hold the last state instead and FDDP closes the gaps.
     shifter_->shift(previous_, t, shifted_, respaced ? nullptr : problem_->problem().get());
     solver::loadGuess(shifted_, *solver_);
+    if (proxddp_ != nullptr) {
+      // The multipliers move with the knots by whole knots, the fraction carried to the next
+      // plan (rounded each time, plans 7.3 ms apart on 10 ms knots would drift a knot in four);
+      // μ carries over. Re-spaced knots start them again.
+      if (respaced) {
+        resetMultipliers();
+      } else {
+        const double knots = multiplier_shift_carry_ + (t - previous_.t0) / knot_dt_;
+        const double whole = std::floor(knots + 1e-9);  // 1e-9: a whole knot's rounding
+        multiplier_shift_carry_ = knots - whole;
+        proxddp_->shiftMultipliers(static_cast<int>(whole));
+        multiplier_shift_total_ += static_cast<long>(whole);
+      }
+    }
     shifted_.t0 = t;
   } else {
+    if (proxddp_ != nullptr) resetMultipliers();
     for (int k = 0; k <= knots_; ++k) solver_->mutableXs()[k] = x0_;
     for (int k = 0; k < knots_; ++k) solver_->mutableUs()[k] = problem_->knot(k).quasiStatic(x0_);
   }
@@ -322,6 +375,12 @@ bool MpcPlanner::plan(const EstimateSnapshot& estimate, const dds::CommandSnapsh
   stats_.cost = solver_->cost();
   stats_.gap_norm = solver_->gapNorm();
   stats_.iterations = solver_->iterations();
+  stats_.constraint_violation =
+      proxddp_ != nullptr ? proxddp_->primalInfeasibility()
+                          // The knots hold the returned plan's values unless its last line
+                          // search failed (then those of its last trial): a report only.
+                          : solver::maxConstraintViolation(*problem_->problem());
+  stats_.mu = proxddp_ != nullptr ? proxddp_->mu() : 0.0;
   stats_.velocity_command = limited;
   stats_.velocity_trim = trim_;
   stats_.gait = scheduler_.gait();

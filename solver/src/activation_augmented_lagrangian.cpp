@@ -10,6 +10,7 @@ ConstraintData::ConstraintData(int nr, double mu_default, const ConstraintSet& c
     : ActivationData(nr),
       estimate(Eigen::VectorXd::Zero(nr)),
       mu(mu_default),
+      mu_default(mu_default),
       set(&constraint_set) {}
 
 ActivationAugmentedLagrangian::ActivationAugmentedLagrangian(ConstraintSet set, double mu_default)

@@ -41,6 +41,14 @@ ConstraintSet ConstraintSet::box(const Eigen::VectorXd& lower, const Eigen::Vect
   return set;
 }
 
+void ConstraintSet::setRowBounds(int i, double lower, double upper) {
+  if (kind_ != Kind::kBox) throw std::logic_error("ConstraintSet::setRowBounds: not a box");
+  if (i < 0 || i >= nr_) throw std::out_of_range("ConstraintSet::setRowBounds: row");
+  if (!(lower <= upper)) throw std::invalid_argument("ConstraintSet::setRowBounds: lower > upper");
+  lower_[i] = lower;
+  upper_[i] = upper;
+}
+
 void ConstraintSet::setBounds(ConstVectorRef lower, ConstVectorRef upper) {
   if (kind_ != Kind::kBox) throw std::logic_error("ConstraintSet::setBounds: not a box");
   if (lower.size() != nr_) throw std::invalid_argument("ConstraintSet::setBounds: wrong size");

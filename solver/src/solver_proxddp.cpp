@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "quadmpc/solver/activation_augmented_lagrangian.hpp"
+#include "quadmpc/solver/constraint_report.hpp"
 
 namespace quadmpc::solver {
 
@@ -46,8 +47,9 @@ void SolverProxDDP::setMu(double mu) {
 }
 
 void SolverProxDDP::restartTolerances() {
-  eta_ = std::max(primal_tolerance, std::pow(mu_, prim_alpha));
-  omega_ = std::max(dual_tolerance, std::pow(mu_, dual_alpha));
+  const double m = mu_ * bcl_reference;
+  eta_ = std::max(primal_tolerance, std::pow(m, prim_alpha));
+  omega_ = std::max(dual_tolerance, std::pow(m, dual_alpha));
 }
 
 void SolverProxDDP::pushPenalty() {
@@ -59,7 +61,11 @@ void SolverProxDDP::pushPenalty() {
     used = w;
     for (ConstraintData* c : knotData(k).constraints) {
       if (rescale != 1.0) c->estimate *= rescale;
-      c->mu = mu_ * w;
+      // Not scaled by w: a running knot weighs its constraint terms by dt like its costs, so at
+      // μ = 1 and ν_e = 0 the merit is the penalized cost FDDP minimizes. (Scaled by w, every
+      // knot's penalty would be 1/dt times the cost's own: 100 times the weights at dt = 0.01,
+      // and the q12 MPC diverged.)
+      c->mu = mu_ * c->mu_default;
     }
   }
 }
@@ -113,15 +119,12 @@ void SolverProxDDP::evaluateDerivatives(bool first) {
 }
 
 void SolverProxDDP::computeConstraintStats() {
-  double violation = 0.0, terms = 0.0;
+  double terms = 0.0;
   for (int k = 0; k <= problem_->T(); ++k) {
     const double w = k < problem_->T() ? problem_->runningModel(k).constraintWeight() : 1.0;
-    for (const ConstraintData* c : knotData(k).constraints) {
-      if (!(c->violation <= violation)) violation = c->violation;  // keeps an infinite one
-      terms += w * c->a;
-    }
+    for (const ConstraintData* c : knotData(k).constraints) terms += w * c->a;
   }
-  primal_infeasibility_ = violation;
+  primal_infeasibility_ = maxConstraintViolation(*problem_);
   true_cost_ = cost_ - terms;
   data_at_current_point_ = true;
 }
@@ -146,8 +149,9 @@ SolverDDP::OuterStep SolverProxDDP::afterBackwardPass() {
   if (closed && primal_infeasibility_ <= primal_tolerance && dual <= dual_tolerance) {
     return OuterStep::kConverged;
   }
-  // The inner problem is solved well enough for an outer step.
-  if (!(closed && dual <= omega_)) return OuterStep::kNone;
+  // The inner problem is solved well enough for an outer step. In the MPC form the step waits
+  // for the end of the solve: taken here it would cost the budget a second evaluation.
+  if (update_multipliers_at_exit || !(closed && dual <= omega_)) return OuterStep::kNone;
   outerStep();
   if (!log_.empty()) log_.back().multipliers_updated = true;
   return OuterStep::kObjectiveChanged;
@@ -158,8 +162,9 @@ void SolverProxDDP::outerStep() {
     for (int k = 0; k <= problem_->T(); ++k) {
       for (ConstraintData* c : knotData(k).constraints) c->estimate = c->Ar;
     }
-    eta_ = std::max(primal_tolerance, eta_ * std::pow(mu_, prim_beta));
-    omega_ = std::max(dual_tolerance, omega_ * std::pow(mu_, dual_beta));
+    const double m = mu_ * bcl_reference;
+    eta_ = std::max(primal_tolerance, eta_ * std::pow(m, prim_beta));
+    omega_ = std::max(dual_tolerance, omega_ * std::pow(m, dual_beta));
   } else {
     mu_ = std::max(mu_min, mu_ * mu_update_factor);
     restartTolerances();
@@ -181,9 +186,22 @@ bool SolverProxDDP::lineSearch() {
 }
 
 void SolverProxDDP::endSolve() {
-  // Within the fixed budget of an MPC solve: take the outer step on what was reached, where the
-  // knots' values describe the returned trajectory.
-  if (update_multipliers_at_exit && data_at_current_point_ && std::isfinite(cost_)) outerStep();
+  // The MPC form: after the fixed budget, ν_e ← ν̂ on what was reached (where the knots' values
+  // describe the returned trajectory), with μ kept. The proximal method of multipliers
+  // converges at a fixed μ, and across solves the BCL rule would only ever lower it: a plan of
+  // 1–3 iterations rarely meets its η, and μ at its floor made the q12 trot's plans diverge
+  // (violations of 1e11 within a second). The cap keeps a row nothing can satisfy (a state-only
+  // limit the measured first state already breaks) from winding its multiplier up.
+  if (!update_multipliers_at_exit || !data_at_current_point_ || !std::isfinite(cost_)) return;
+  if (!(dual_infeasibility_ <= mpc_dual_gate)) return;
+  const double beta = multiplier_step;
+  for (int k = 0; k <= problem_->T(); ++k) {
+    const double cap = multiplier_limit / knotWeight(k);  // in the activation's units
+    for (ConstraintData* c : knotData(k).constraints) {
+      c->estimate = ((1.0 - beta) * c->estimate + beta * c->Ar).cwiseMax(-cap).cwiseMin(cap);
+    }
+  }
+  ++multiplier_updates_;
 }
 
 }  // namespace quadmpc::solver

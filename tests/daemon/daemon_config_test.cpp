@@ -360,3 +360,45 @@ TEST(DaemonConfig, EstimatorDefaultsScaleWithTheRobot) {
 
 }  // namespace
 }  // namespace quadmpc::daemon
+
+namespace quadmpc::daemon {
+namespace {
+
+// solver.method and the constraint options (issue 16): validated with the key named.
+TEST(DaemonConfig, SolverMethodAndConstraintOptionsAreValidated) {
+  const auto path = test::source_path("config/q12.yaml");
+  const auto c =
+      loadDaemonConfig(path, {},
+                       {"solver.method=proxddp", "solver.constraints.cone_facets=8",
+                        "solver.constraints.torque_limits=true", "solver.proxddp.mu_init=0.5",
+                        "solver.proxddp.multiplier_step=0.25"});
+  EXPECT_EQ(c.solver.method, SolverMethod::kProxDdp);
+  EXPECT_EQ(c.solver.constraints.cone_facets, 8);
+  EXPECT_TRUE(c.solver.constraints.torque_limits);
+  EXPECT_DOUBLE_EQ(c.solver.proxddp.mu_init, 0.5);
+  EXPECT_DOUBLE_EQ(c.solver.proxddp.multiplier_step, 0.25);
+  const auto bad = [&](const std::string& s) {
+    try {
+      loadDaemonConfig(path, {}, {s});
+    } catch (const DaemonConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(
+      bad("solver.method=ipopt").find("solver.method: 'ipopt' is not fddp, box-fddp or proxddp"),
+      std::string::npos);
+  EXPECT_NE(
+      bad("solver.constraints.cone_facets=2").find("solver.constraints.cone_facets: 2 is outside"),
+      std::string::npos);
+  EXPECT_NE(
+      bad("solver.constraints.hard_cone=true").find("solver.constraints.hard_cone: unknown key"),
+      std::string::npos);
+  EXPECT_NE(bad("solver.proxddp.mu_min=10").find("solver.proxddp.mu_min (10) exceeds mu_init"),
+            std::string::npos);
+  EXPECT_NE(bad("solver.proxddp.multiplier_step=nan").find("solver.proxddp.multiplier_step"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace quadmpc::daemon

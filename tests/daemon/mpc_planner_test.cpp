@@ -221,6 +221,35 @@ TEST_F(MpcPlannerTest, ReplanningIsWarmAndDoesNotAllocate) {
   EXPECT_EQ(allocations, 0u);
 }
 
+// ProxDDP (solver.method: proxddp): warm in primal and dual, the multipliers shifted with the
+// knots by the elapsed time's whole knots (the fraction carried to the next plan), no
+// allocation, and the plan's constraint violation reported.
+TEST_F(MpcPlannerTest, ProxDdpReplansWarmWithShiftedMultipliersWithoutAllocating) {
+  config_.solver.method = SolverMethod::kProxDdp;
+  config_.solver.constraints.cone_facets = 8;
+  config_.solver.constraints.torque_limits = true;
+  planner_ = std::make_unique<MpcPlanner>(model_, config_);
+  ASSERT_NE(planner_->proxddp(), nullptr);
+  locomote(0.3);
+  ASSERT_TRUE(plan());
+  ASSERT_TRUE(plan());
+  std::uint64_t allocations = 0;
+  const std::uint64_t updates = planner_->proxddp()->multiplierUpdates();
+  for (int i = 0; i < 30; ++i) {
+    test::AllocationScope scope;
+    ASSERT_TRUE(plan(7'300'000));
+    allocations += scope.allocations();
+    EXPECT_TRUE(planner_->stats().warm);
+    EXPECT_TRUE(std::isfinite(planner_->stats().constraint_violation));
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(planner_->proxddp()->multiplierUpdates(), updates);
+  EXPECT_DOUBLE_EQ(planner_->stats().mu, config_.solver.proxddp.mu_init);
+  // 30 plans 7.3 ms apart moved the multipliers by the 21 whole knots of 219 ms.
+  // (plus the one knot of the warm 10 ms plan before them: the first plan was cold).
+  EXPECT_EQ(planner_->multiplierShiftTotal(), 21 + 1);
+}
+
 TEST_F(MpcPlannerTest, AWalkStretchesTheHorizonOverItsCycleWarmAndWithoutAllocating) {
   ASSERT_TRUE(plan());
   EXPECT_DOUBLE_EQ(planner_->dt(), config_.solver.dt);  // standing

@@ -40,3 +40,5 @@ quadmpc_add_gtest(solver_proxddp_robustness_test SOURCES proxddp_robustness_test
   LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_constraint_activation_test SOURCES constraint_activation_test.cpp
   LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_proxddp_locomotion_test SOURCES proxddp_locomotion_test.cpp
+  LIBS quadmpc::solver)

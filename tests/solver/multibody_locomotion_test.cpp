@@ -14,32 +14,6 @@
 namespace quadmpc::solver::test {
 namespace {
 
-constexpr StanceMask kAll = 0b1111;
-// Bits: 0 LF, 1 RF, 2 LH, 3 RH. A trot pairs diagonal feet.
-constexpr StanceMask kLfRh = 0b1001;
-constexpr StanceMask kRfLh = 0b0110;
-
-std::vector<StanceMask> trotSchedule() {
-  std::vector<StanceMask> s;
-  auto add = [&](StanceMask m, int n) {
-    for (int i = 0; i < n; ++i) s.push_back(m);
-  };
-  add(kAll, 4);
-  add(kLfRh, 12);
-  add(kAll, 4);
-  add(kRfLh, 12);
-  add(kAll, 8);
-  return s;
-}
-
-LocomotionSettings q12Settings(int knots) {
-  LocomotionSettings settings;
-  settings.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
-  settings.knots = knots;
-  settings.dt = 0.01;
-  return settings;
-}
-
 std::vector<Eigen::Vector3d> feetAt(const dynamics::Model& model, const Eigen::VectorXd& x,
                                     const LocomotionProblem& loco) {
   dynamics::Data pin(model);

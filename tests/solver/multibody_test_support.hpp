@@ -4,9 +4,11 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
+#include "quadmpc/solver/multibody/locomotion_problem.hpp"
 #include "quadmpc/solver/multibody/state_multibody.hpp"
 #include "quadmpc/solver/multibody/walking_benchmark.hpp"
 #include "quadmpc/solver/state_vector.hpp"
@@ -21,6 +23,34 @@ inline std::shared_ptr<const dynamics::Model> q12Model() {
 }
 
 inline const char* const kQ12Feet[4] = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
+
+// Stance masks, bit i = foot i of LF, RF, LH, RH. A trot pairs diagonal feet.
+inline constexpr StanceMask kAll = 0b1111;
+inline constexpr StanceMask kLfRh = 0b1001;
+inline constexpr StanceMask kRfLh = 0b0110;
+
+// 40 knots: 4 on all feet, 12 on LF+RH, 4 on all, 12 on RF+LH, 8 on all.
+inline std::vector<StanceMask> trotSchedule() {
+  std::vector<StanceMask> s;
+  auto add = [&](StanceMask m, int n) {
+    for (int i = 0; i < n; ++i) s.push_back(m);
+  };
+  add(kAll, 4);
+  add(kLfRh, 12);
+  add(kAll, 4);
+  add(kRfLh, 12);
+  add(kAll, 8);
+  return s;
+}
+
+// The locomotion problem of the q12's feet, `knots` knots of 10 ms, default weights.
+inline LocomotionSettings q12Settings(int knots) {
+  LocomotionSettings settings;
+  settings.feet = {"FL_foot", "FR_foot", "RL_foot", "RR_foot"};
+  settings.knots = knots;
+  settings.dt = 0.01;
+  return settings;
+}
 
 // The standing pose of the robot's description: base 0.2848 m up, hip 0, thigh 0.9, calf -1.8.
 inline Eigen::VectorXd q12StandingState(const dynamics::Model& model) {

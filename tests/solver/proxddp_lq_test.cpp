@@ -3,11 +3,8 @@
 // conditions (inequalities), and Box-FDDP (a torque box).
 #include <gtest/gtest.h>
 
-#include <iomanip>
-#include <sstream>
-#include <string>
-
 #include "constrained_lq.hpp"
+#include "proxddp_history.hpp"
 #include "quadmpc/solver/residual.hpp"
 #include "quadmpc/solver/solver_box_fddp.hpp"
 #include "quadmpc/solver/solver_proxddp.hpp"
@@ -18,21 +15,6 @@ namespace {
 double relativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   if (a.size() == 0 && b.size() == 0) return 0.0;
   return (a - b).lpNorm<Eigen::Infinity>() / std::max(1.0, b.lpNorm<Eigen::Infinity>());
-}
-
-// The solve's iterations, for failure messages.
-std::string history(const SolverProxDDP& solver) {
-  std::ostringstream out;
-  out << "\n iter       cost  violation       dual        gap         mu  step  update";
-  for (const ProxIterate& it : solver.log()) {
-    out << "\n"
-        << std::setw(5) << it.iteration << std::scientific << std::setprecision(3) << std::setw(11)
-        << it.cost << std::setw(11) << it.primal_infeasibility << std::setw(11)
-        << it.dual_infeasibility << std::setw(11) << it.gap_norm << std::setw(11) << it.mu
-        << std::fixed << std::setprecision(3) << std::setw(6) << it.step_length
-        << (it.multipliers_updated ? "  yes" : "");
-  }
-  return out.str();
 }
 
 // Tolerances for 1e-8 agreement. The gradient's rounding floor grows as 1/μ (about 1e-9 here at

@@ -129,6 +129,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   sim::SimConfig sim_config = sim::load_sim_config(options.config);
   sim::apply_bus_overrides(sim_config, buses);
   if (!options.terrain.empty()) sim_config.simulator.terrain = options.terrain;
+  if (!std::isnan(options.friction)) sim_config.simulator.friction = options.friction;
   const sim::Terrain terrain = sim::makeTerrain(sim_config.simulator.terrain);
   const daemon::DaemonConfig config =
       daemon::loadDaemonConfig(options.config, buses, options.settings);
@@ -318,6 +319,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     s.plan_cost = planner.stats().cost;
     s.plan_gap = planner.stats().gap_norm;
     s.plan_iterations = planner.stats().iterations;
+    s.plan_violation = planner.stats().constraint_violation;
     s.plan_z_end = planner.solver().xs().back()[2];
     s.plan_gain = planner.solver().K().front().cwiseAbs().maxCoeff();
     result.samples.push_back(s);
@@ -403,6 +405,15 @@ Summary summarize(const Result& r) {
   out.foot_slip_mm = std::isnan(t_stand)
                          ? std::nan("")
                          : 1e3 * meanFootSlip(r.samples, contact_n, t_stand, &out.stances);
+  std::vector<double> violations;
+  for (const Sample& s : r.samples) {
+    if (s.t >= t_stand) violations.push_back(s.plan_violation);
+  }
+  if (!violations.empty()) {
+    std::sort(violations.begin(), violations.end());
+    out.plan_violation_median = violations[violations.size() / 2];
+    out.plan_violation_max = violations.back();
+  }
   return out;
 }
 
@@ -451,7 +462,9 @@ std::string toJson(const Summary& s) {
   field("transitions", list + "]");
   field("failed_solves", std::to_string(s.failed_solves));
   field("foot_slip_mm", jsonNumber(s.foot_slip_mm));
-  field("stances", std::to_string(s.stances), true);
+  field("stances", std::to_string(s.stances));
+  field("plan_violation_median", jsonNumber(s.plan_violation_median));
+  field("plan_violation_max", jsonNumber(s.plan_violation_max), true);
   return out + "}\n";
 }
 

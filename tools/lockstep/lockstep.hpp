@@ -15,6 +15,7 @@
 // tests cover those with quadmpcd and quadmpc-sim as separate processes.
 #include <array>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,8 @@ struct Options {
   std::vector<Event> events;
   // The simulator's terrain (sim/mujoco/terrain.hpp); empty: the config's simulator.terrain.
   std::string terrain;
+  // The simulator's ground friction coefficient; NaN: the config's simulator.friction.
+  double friction = std::numeric_limits<double>::quiet_NaN();
   int progress_every = 500;  // ticks between progress() calls
   // Blackouts of the daemon's CPU, as this project's VM host causes them (20–130 ms about
   // twice a second, daemon/README.md): every stall_every_s, for stall_s, neither the control loop
@@ -83,6 +86,7 @@ struct Sample {
   // the largest feedback gain.
   double plan_cost = 0.0, plan_gap = 0.0, plan_z_end = 0.0, plan_gain = 0.0;
   int plan_iterations = 0;
+  double plan_violation = 0.0;  // the plan's largest constraint violation (PlanStats)
   // Ground truth foot frames, world (model kinematics).
   std::array<Eigen::Vector3d, 4> feet = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -120,6 +124,8 @@ struct Summary {
   int failed_solves = 0;
   double foot_slip_mm = 0.0;  // mean tangential travel of a foot per stance (NaN: no stance)
   int stances = 0;            // how many stances foot_slip_mm averages over
+  // The plans' largest constraint violation from the first tick in STAND: median and max.
+  double plan_violation_median = 0.0, plan_violation_max = 0.0;
 };
 
 // A foot is in contact while the simulator's vertical ground force on it exceeds this fraction
@@ -138,8 +144,8 @@ double meanFootSlip(const std::vector<Sample>& samples, double contact_force_n, 
 
 Summary summarize(const Result& result);
 // The summary as a JSON object: mean_vx, mean_vy, mean_wz, mean_est_vx, mean_z, min_z, distance_x,
-// max_tilt, standing_height, transitions, failed_solves, foot_slip_mm, stances (NaN written as
-// null).
+// max_tilt, standing_height, transitions, failed_solves, foot_slip_mm, stances,
+// plan_violation_median, plan_violation_max (NaN written as null).
 std::string toJson(const Summary& summary);
 
 // The size of the config's robot, for scenarios scaled to it.

@@ -5,11 +5,12 @@
 //   quadmpc-lockstep [--config FILE] [--duration S] [--scenario stand|trot|turn|push]
 //                    [--gait trot|walk|pace|bound|pronk] [--vx V | --vx-fraction F]
 //                    [--vy V] [--yaw-rate W] [--push N] [--push-at T] [--push-dir lateral|forward]
-//                    [--terrain SPEC] [--solve-every N] [--latency N]
+//                    [--terrain SPEC] [--friction MU] [--solve-every N] [--latency N]
 //                    [--set KEY=VALUE]... [--csv FILE] [--summary-json FILE]
 //
 // --terrain SPEC: the simulator's ground (flat, step:height=H, slope:angle=DEG,
 // stairs:rise=R,run=D, rough:amplitude=A; tools/sim/mujoco/include/quadmpc/sim/mujoco/terrain.hpp).
+// --friction MU: the simulated ground's friction coefficient instead of simulator.friction.
 // --vx-fraction F asks for F times the gait's top speed (gaits.max_speed). --gait stand with the
 // push scenario pushes the standing robot.
 // Scaled to the config's robot: --vx defaults to 0.25·√(g·h) (h the standing height), the
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
       vx_fraction = std::stod(value());
     else if (a == "--terrain")
       o.terrain = value();
+    else if (a == "--friction")
+      o.friction = std::stod(value());
     else if (a == "--push-at")
       push_at = std::stod(value());
     else if (a == "--push-dir")
@@ -110,7 +113,7 @@ int main(int argc, char** argv) {
           stderr,
           "usage: quadmpc-lockstep [--config FILE] [--duration S] [--scenario "
           "stand|trot|turn|push] [--gait G] [--vx V | --vx-fraction F] [--vy V] [--yaw-rate W] "
-          "[--push N] [--push-at T] [--push-dir lateral|forward] [--terrain SPEC] "
+          "[--push N] [--push-at T] [--push-dir lateral|forward] [--terrain SPEC] [--friction MU] "
           "[--solve-every N] "
           "[--latency N] [--stall EVERY_S:STALL_S[:FROM_S]] [--set KEY=VALUE]... [--csv FILE] "
           "[--summary-json FILE] [--port P]\n"
@@ -217,6 +220,12 @@ int main(int argc, char** argv) {
       std::printf("distance made good: %.3f m forward\n",
                   r.samples.back().position.x() - r.samples.front().position.x());
     }
+    const auto summary = quadmpc::lockstep::summarize(r);
+    std::printf(
+        "foot slip %.2f mm a stance (%d stances); planned constraint violation median %.3g "
+        "max %.3g\n",
+        summary.foot_slip_mm, summary.stances, summary.plan_violation_median,
+        summary.plan_violation_max);
   }
   if (!summary_json.empty()) {
     std::ofstream out(summary_json);

@@ -1,6 +1,7 @@
 #include "quadmpc/solver/multibody/locomotion_problem.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "quadmpc/dynamics/configuration.hpp"
@@ -100,6 +101,18 @@ LocomotionProblem::LocomotionProblem(std::shared_ptr<const dynamics::Model> mode
   problem_ = std::make_shared<ShootingProblem>(
       x_nominal, running, std::make_shared<IntegratedActionModelEuler>(terminal_, 0.0));
   targets_.resize(static_cast<std::size_t>(settings.knots));
+  swing_ground_.resize(static_cast<std::size_t>(settings.knots));
+}
+
+void LocomotionProblem::setFriction(double mu) {
+  if (!(mu > 0.0)) throw std::invalid_argument("LocomotionProblem::setFriction: mu must be > 0");
+  settings_.mu = mu;
+  for (std::size_t k = 0; k < knots_.size(); ++k) {
+    for (int f = 0; f < 4; ++f) {
+      residualOf<ResidualContactFrictionCone>(knots_[k]->costs(), terms_[k].cone[f])
+          .setFriction(mu);
+    }
+  }
 }
 
 std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool terminal) {
@@ -130,13 +143,10 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
       std::make_shared<CostModelResidual>(std::make_shared<ResidualBaseVelocity>(state_, zero6, nu),
                                           std::make_shared<ActivationWeightedQuad>(wv)),
       settings_.w_base_velocity, settings_.w_base_velocity > 0.0);
-  t.joint_limits =
-      costs->addTerm("joint_limits",
-                     std::make_shared<CostModelResidual>(
-                         std::make_shared<ResidualJointPosition>(state_, nu),
-                         std::make_shared<ActivationQuadraticBarrier>(
-                             model_->lower_position_limit, model_->upper_position_limit)),
-                     settings_.w_joint_limits);
+  t.joint_limits = costs->addConstraint(
+      "joint_limits", std::make_shared<ResidualJointPosition>(state_, nu),
+      ConstraintSet::box(model_->lower_position_limit, model_->upper_position_limit),
+      1.0 / settings_.w_joint_limits);
   if (terminal) {
     t.control = -1;
     t.swing.fill(-1);
@@ -148,6 +158,18 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
                              std::make_shared<CostModelResidual>(std::make_shared<ResidualControl>(
                                  state_, Eigen::VectorXd::Zero(nu))),
                              settings_.w_control);
+  if (settings_.torque_limits && model_->effort_limit.allFinite()) {
+    t.torque_limits = costs->addConstraint(
+        "torque_limits", std::make_shared<ResidualControl>(state_, Eigen::VectorXd::Zero(nu)),
+        ConstraintSet::box(-model_->effort_limit, model_->effort_limit),
+        1.0 / settings_.w_torque_limits);
+  }
+  if (settings_.velocity_limits) {
+    t.velocity_limits =
+        costs->addConstraint("velocity_limits", std::make_shared<ResidualJointVelocity>(state_, nu),
+                             ConstraintSet::box(-model_->velocity_limit, model_->velocity_limit),
+                             1.0 / settings_.w_velocity_limits);
+  }
   for (int f = 0; f < 4; ++f) {
     const std::string& name = settings_.feet[f];
     t.swing[f] = costs->addTerm(
@@ -162,11 +184,21 @@ std::shared_ptr<CostSum> LocomotionProblem::makeCosts(KnotTerms& t, bool termina
                        settings_.w_force, false);
     auto cone = std::make_shared<ResidualContactFrictionCone>(state_, foot_frames_[f], settings_.mu,
                                                               settings_.cone_facets, nu);
-    t.cone[f] = costs->addTerm(
-        "cone_" + name,
-        std::make_shared<CostModelResidual>(cone, std::make_shared<ActivationQuadraticBarrier>(
-                                                      cone->lowerBound(), cone->upperBound())),
-        settings_.w_cone, false);
+    // The last row is −λz: at most −f_min.
+    Eigen::VectorXd upper = cone->upperBound();
+    upper[upper.size() - 1] = -settings_.min_normal_force;
+    t.cone[f] =
+        costs->addConstraint("cone_" + name, cone, ConstraintSet::box(cone->lowerBound(), upper),
+                             1.0 / settings_.w_cone, false);
+    if (settings_.swing_clearance) {
+      // Only the height row binds (its lower bound is set per knot in update()).
+      const double inf = std::numeric_limits<double>::infinity();
+      t.clearance[f] = costs->addConstraint(
+          "clearance_" + name,
+          std::make_shared<ResidualFrameTranslation>(state_, foot_frames_[f], Vector3::Zero(), nu),
+          ConstraintSet::box(Eigen::Vector3d::Constant(-inf), Eigen::Vector3d::Constant(inf)),
+          1.0 / settings_.w_swing_clearance, false);
+    }
   }
   return costs;
 }
@@ -289,8 +321,13 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
         // step was at 5.1 cm when it met the riser and stubbed.
         const double across = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
         Vector3 p = (1.0 - across) * from + across * to;
-        p.z() = (1.0 - s) * from.z() + s * to.z() + 4.0 * step_height * s * (1.0 - s);
+        const double ground_line = (1.0 - s) * from.z() + s * to.z();
+        p.z() = ground_line + 4.0 * step_height * s * (1.0 - s);
         targets_[i][f] = p;
+        // The lift-off knot's state ends the stance before it: where the contact left the foot
+        // (a fraction of a millimetre below its standing height after the contact's drift), not
+        // something this knot can change. No bound there.
+        swing_ground_[i][f] = i == k0 ? -std::numeric_limits<double>::infinity() : ground_line;
       }
       from = to;
     }
@@ -335,6 +372,15 @@ void LocomotionProblem::update(const Eigen::VectorXd& x0, std::span<const Stance
       costs.term(t.force[f]).active = st;
       costs.term(t.cone[f]).active = st;
       if (!st) residualOf<ResidualFrameTranslation>(costs, t.swing[f]).setReference(targets_[k][f]);
+      if (t.clearance[f] >= 0) {
+        const bool bounded = !st && std::isfinite(swing_ground_[k][f]);
+        costs.term(t.clearance[f]).active = bounded;
+        if (bounded) {
+          costs.constraintActivation(t.clearance[f])
+              .set()
+              .setRowBounds(2, swing_ground_[k][f], std::numeric_limits<double>::infinity());
+        }
+      }
       if (st) {
         residualOf<ResidualContactForce>(costs, t.force[f])
             .setReference(Vector3(0.0, 0.0, weight_ / n_stance));

@@ -236,6 +236,25 @@ void ResidualJointPosition::calcDiff(ResidualData& data, ConstVectorRef x, Const
   calc(data, x, u);
 }
 
+ResidualJointVelocity::ResidualJointVelocity(std::shared_ptr<const StateMultibody> state, int nu)
+    : ResidualModelMultibody(state, checkedState(state).model().nj(), nu) {}
+
+void ResidualJointVelocity::calc(ResidualData& data, ConstVectorRef x, ConstVectorRef) const {
+  data.r = x.segment(robot().nq + robot().jointVelocityOffset(), nr());
+}
+
+std::unique_ptr<ResidualData> ResidualJointVelocity::createData(
+    DataCollectorAbstract* shared) const {
+  auto data = ResidualModelMultibody::createData(shared);
+  // The velocity half of the tangent space, constant: calcDiff leaves it.
+  data->Rx.block(0, robot().nv + robot().jointVelocityOffset(), nr(), nr()).setIdentity();
+  return data;
+}
+
+void ResidualJointVelocity::calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const {
+  calc(data, x, u);
+}
+
 void centerOfMassFromKinematics(const dynamics::Model& model, dynamics::Data& pin, bool jacobian) {
   const int nb = model.nbodies();
   for (int i = 0; i < nb; ++i) {

@@ -176,8 +176,38 @@ struct SolverWeights {
   double terminal_scale = 10.0;
 };
 
+// Which solver the MPC runs (solver.method).
+enum class SolverMethod { kFddp, kBoxFddp, kProxDdp };
+std::optional<SolverMethod> solverMethodFromString(const std::string& name);
+const char* toString(SolverMethod method);
+
+// solver.constraints: the conditions the locomotion problem states as constraints. ProxDDP
+// enforces them; FDDP and Box-FDDP see them as penalties (the friction cone and joint position
+// limits always, with weights.friction_cone and a fixed 1e4; the others only when switched on).
+struct SolverConstraintConfig {
+  int cone_facets = 4;            // the inscribed pyramid's facets (ProxDDP's default config: 8)
+  double min_normal_force = 0.0;  // N on every stance foot
+  bool torque_limits = false;     // the URDF's effort limits (Box-FDDP clamps them anyway)
+  bool velocity_limits = false;   // the URDF's joint velocity limits
+  bool swing_clearance = false;   // swinging feet above the ground the plan assumes
+};
+
+// solver.proxddp: the outer loop (solver_proxddp.hpp).
+struct ProxDdpConfig {
+  double mu_init = 1.0;  // a scale of each constraint's penalty (1: the penalty weights' own)
+  double mu_min = 1e-6;
+  double mu_update_factor = 0.1;
+  double primal_tolerance = 1e-4;  // N, rad, rad/s, m: the largest violation the plan may keep
+  double dual_tolerance = 1e-2;    // ‖Qu‖∞ of an inner solve good enough for an outer step
+  bool update_multipliers_at_exit = true;  // the multipliers' update at the end of every solve
+  double multiplier_limit = 1e3;           // their cap (KKT units)
+  double multiplier_step = 1.0;            // β of ν_e ← (1 − β)·ν_e + β·ν̂
+  double dual_gate = 1e30;                 // update only when the solve's ‖Qu‖∞ is below this
+};
+
 // The solver thread's MPC (mpc_planner.hpp).
 struct SolverConfig {
+  SolverMethod method = SolverMethod::kBoxFddp;
   int knots = 50;
   double dt = 0.01;
   int iterations = 1;
@@ -194,6 +224,8 @@ struct SolverConfig {
   double max_duty_cycle = 0.8;
   double friction_coefficient = 0.7;
   SolverWeights weights;
+  SolverConstraintConfig constraints;
+  ProxDdpConfig proxddp;
 };
 
 struct DaemonConfig {

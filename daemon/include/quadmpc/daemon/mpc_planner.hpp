@@ -10,7 +10,8 @@
 //      centrifugal term) from the estimated velocity, and the locomotion problem's knots are
 //      updated in place (contacts, swing arcs to those footholds, references);
 //   3. the previous solution is shifted by the elapsed time (the warm start);
-//   4. a fixed number of Box-FDDP iterations run;
+//   4. a fixed number of solver iterations run (solver.method: Box-FDDP, FDDP or ProxDDP, whose
+//      multipliers shift with the knots like the trajectory);
 //   5. the result is written, every field, into the policy slot the caller hands in.
 //
 // Allocation-free after the first plan() (the tests count allocations).
@@ -27,6 +28,7 @@
 #include "quadmpc/dds/commands.hpp"
 #include "quadmpc/solver/multibody/locomotion_problem.hpp"
 #include "quadmpc/solver/solver_box_fddp.hpp"
+#include "quadmpc/solver/solver_proxddp.hpp"
 #include "quadmpc/solver/warm_start.hpp"
 
 namespace quadmpc::daemon {
@@ -37,6 +39,10 @@ struct PlanStats {
   double cost = 0.0;
   double gap_norm = 0.0;
   int iterations = 0;
+  // The plan's largest constraint violation (friction cone and normal force in N, limits in
+  // rad, rad/s, N·m, clearance in m): what ProxDDP drives to zero and the penalties trade off.
+  double constraint_violation = 0.0;
+  double mu = 0.0;     // ProxDDP's penalty parameter (0 for the other methods)
   bool warm = false;   // started from the shifted previous solution
   bool finite = true;  // the solution had no NaN or Inf (else nothing was published)
   // The solver completed a backward pass: its gains are usable (else nothing was published).
@@ -106,7 +112,10 @@ class MpcPlanner {
   const PlanStats& stats() const { return stats_; }
   const GaitScheduler& scheduler() const { return scheduler_; }
   const solver::LocomotionProblem& problem() const { return *problem_; }
-  const solver::SolverBoxFDDP& solver() const { return *solver_; }
+  const solver::SolverFDDP& solver() const { return *solver_; }
+  const solver::SolverProxDDP* proxddp() const { return proxddp_; }  // null unless proxddp
+  // Knots the multipliers have been shifted by since the last cold start (ProxDDP).
+  long multiplierShiftTotal() const { return multiplier_shift_total_; }
   int knots() const { return knots_; }
   double dt() const { return knot_dt_; }  // the newest plan's knot spacing
 
@@ -115,6 +124,7 @@ class MpcPlanner {
   void applyCommandedTiming(GaitType gait, const dds::GaitParameters& params);
   // The rate-limited command plus the velocity trim, which integrates the estimated shortfall.
   Eigen::Vector3d trimmedCommand(const Eigen::Vector3d& command, bool locomoting, double elapsed);
+  void resetMultipliers();  // ProxDDP's, and the shift's bookkeeping
   void planFootholds(const Eigen::Vector3d& velocity_cmd, solver::LocomotionCommand& lc) const;
 
   std::shared_ptr<const dynamics::Model> model_;
@@ -124,7 +134,10 @@ class MpcPlanner {
   int iterations_;
   GaitType default_gait_;
   std::unique_ptr<solver::LocomotionProblem> problem_;
-  std::unique_ptr<solver::SolverBoxFDDP> solver_;
+  std::unique_ptr<solver::SolverFDDP> solver_;
+  solver::SolverProxDDP* proxddp_ = nullptr;  // solver_ when solver.method is proxddp
+  double multiplier_shift_carry_ = 0.0;       // the fraction of a knot not shifted yet
+  long multiplier_shift_total_ = 0;
   std::unique_ptr<solver::SolutionShifter> shifter_;
   solver::TimedSolution previous_, shifted_;
   bool have_previous_ = false;

@@ -79,8 +79,8 @@ class ActionModelAbstract {
 
   virtual std::shared_ptr<ActionDataAbstract> createData() const;
   // How the knot's cost weighs its constraint terms as a running knot: the Euler step's dt (its
-  // cost is the rate's integral), 1 for discrete models. ProxDDP scales μ by it so that every
-  // knot sees the same penalty, and reports the multipliers times it (the KKT multipliers).
+  // cost is the rate's integral), 1 for discrete models. ProxDDP reports the multipliers times
+  // it (the KKT multipliers).
   virtual double constraintWeight() const { return 1.0; }
   // Adds the entries the model's calls get() from their data's scratch (set-up, allocates).
   // Models without work space shared between knots do nothing.

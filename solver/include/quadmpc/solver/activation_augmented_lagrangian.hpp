@@ -20,7 +20,8 @@ struct ConstraintData : ActivationData {
   ConstraintData(int nr, double mu_default, const ConstraintSet& set);
   Eigen::VectorXd estimate;  // ν_e (nr): the outer loop's multiplier estimate
   double mu;                 // penalty parameter (> 0)
-  double violation = 0.0;    // max over rows of |r − Π_C(r)| at the last calc
+  double mu_default;       // the model's: the constraint's own scale, which ProxDDP's μ multiplies
+  double violation = 0.0;  // max over rows of |r − Π_C(r)| at the last calc
   // false: the constraint is evaluated (residual, Jacobians, violation) but adds nothing to the
   // cost (a = 0, ν̂ = 0), for a solver that handles it outside the knot (the Ipopt cross-check).
   bool in_cost = true;

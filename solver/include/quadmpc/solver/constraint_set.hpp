@@ -34,6 +34,7 @@ class ConstraintSet {
 
   // Box only; in place, allocation-free (sizes must match). Throws otherwise.
   void setBounds(ConstVectorRef lower, ConstVectorRef upper);
+  void setRowBounds(int i, double lower, double upper);
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
 

@@ -4,28 +4,35 @@
 // activation_augmented_lagrangian.hpp).
 //
 // Inner loop: FDDP iterations (gaps allowed, closed by a full step; line search on the merit) on
-// the augmented Lagrangian  Σ cost + Σ_k w_k·a_k(r_k; ν_e, μ·w_k), whose constraint terms the
-// knots evaluate with their multiplier estimates ν_e and penalty μ. The stage KKT system of the
-// paper, [H Jᵀ; J −μI]·[δz; δν] = −[g; r̃], is solved with its dual block eliminated at
-// ν = ν̂(z): the primal block becomes H + Jᵀ·P·J/μ with the gradient g + Jᵀ·ν̂ (P: the rows whose
-// shifted value lies outside the set), which is what the constraint terms add to each knot's
-// cost derivatives, so the Riccati recursion, the gains and the gaps are FDDP's own.
+// the augmented Lagrangian  Σ cost + Σ_k w_k·a_k(r_k; ν_e, μ·μ_c), whose constraint terms the
+// knots evaluate with their multiplier estimates ν_e. The solver's μ is a scale: each
+// constraint's penalty parameter is μ times its own μ_c (addConstraint's mu_default, the
+// inverse of its penalty weight), so constraints of different units keep the balance their
+// weights give them, and at μ = 1 with ν_e = 0 the merit is the penalized problem FDDP solves. The
+// stage KKT system of the paper, [H Jᵀ; J −μI]·[δz; δν] = −[g; r̃], is solved with its dual block
+// eliminated at ν = ν̂(z): the primal block becomes H + Jᵀ·P·J/μ with the gradient g + Jᵀ·ν̂ (P: the
+// rows whose shifted value lies outside the set), which is what the constraint terms add to each
+// knot's cost derivatives, so the Riccati recursion, the gains and the gaps are FDDP's own.
 //
 // Outer loop (bound-constrained Lagrangian, Conn-Gould-Toint; Nocedal-Wright alg. 17.4): after a
 // backward pass whose ‖Qu‖∞ meets the inner tolerance ω, the primal infeasibility (max row
-// distance to its set) is compared with η: within it, ν_e ← ν̂ and η, ω tighten (η·μ^β_p, ω·μ^β_d);
-// otherwise μ decreases by mu_update_factor (down to mu_min) and η, ω restart from μ^α_p, μ^α_d.
+// distance to its set) is compared with η: within it, ν_e ← ν̂ and η, ω tighten (η·m^β_p, ω·m^β_d
+// with m = μ·bcl_reference); otherwise μ decreases by mu_update_factor (down to mu_min) and η, ω
+// restart from m^α_p, m^α_d.
 // It converges when the violation ≤ primal_tolerance, ‖Qu‖∞ ≤ dual_tolerance and no gap is open.
 //
 // MPC: solve with 1–3 iterations from the shifted primal guess and the shifted multipliers
-// (shiftMultipliers), μ carried over; with update_multipliers_at_exit the outer step is taken at
-// the end of every solve on whatever the budget reached (the real-time form of the BCL rule).
+// (shiftMultipliers), μ carried over; with update_multipliers_at_exit the multipliers take their
+// first-order update at the end of every solve on whatever the budget reached, at a fixed μ (the
+// real-time form: one proximal-point step of the dual per solve).
 // Feedback gains: K is the Riccati gain of the augmented problem. On an active row it carries the
 // stiffness 1/μ of the row, so as μ → 0 it tends to the gain of the LQR constrained to keep the
 // linearized active constraints (δr = J·δz ≈ 0): the feedback does not push a constrained foot
 // force out of its cone to first order. Inactive rows do not enter K.
 //
 // No heap allocation in solve after construction.
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "quadmpc/solver/solver_fddp.hpp"
@@ -49,15 +56,26 @@ class SolverProxDDP : public SolverFDDP {
   explicit SolverProxDDP(std::shared_ptr<ShootingProblem> problem);
 
   // Outer-loop parameters.
-  double mu_init = 1e-2;          // μ after resetMultipliers (a cold start)
+  double mu_init = 1.0;           // μ after resetMultipliers (a cold start): the penalties' own
   double mu_min = 1e-8;           // floor: smaller μ makes the augmented problem ill-conditioned
-  double mu_max = 1.0;            // ceiling of setMu
+  double mu_max = 1e3;            // ceiling of setMu
   double mu_update_factor = 0.1;  // μ ← factor·μ when the violation misses η
   double primal_tolerance = 1e-6;
   double dual_tolerance = 1e-6;
-  double prim_alpha = 0.1, prim_beta = 0.9;  // η = μ^α_p after a μ change, η·μ^β_p on success
-  double dual_alpha = 1.0, dual_beta = 1.0;  // ω likewise
-  bool update_multipliers_at_exit = false;   // MPC: the outer step at the end of each solve
+  // The BCL schedule on m = μ·bcl_reference (the penalty parameter it takes a constraint of
+  // μ_c = 1 to have at μ = 1): η = m^α_p after a μ change, η·m^β_p on success; ω likewise.
+  double bcl_reference = 1e-2;
+  double prim_alpha = 0.1, prim_beta = 0.9;
+  double dual_alpha = 1.0, dual_beta = 1.0;
+  // MPC: ν_e ← ν̂ at the end of each solve, μ fixed, instead of the BCL step inside it (whose
+  // re-evaluation would double an iteration's cost); multipliers capped at multiplier_limit.
+  bool update_multipliers_at_exit = false;
+  double multiplier_limit = 1e3;  // KKT units (N for a force row, N·m per rad for a limit…)
+  // Of the MPC update: ν_e ← (1 − β)·ν_e + β·ν̂, taken only when the solve's ‖Qu‖∞ is within
+  // mpc_dual_gate (a plan far from its inner optimum says little about the multipliers).
+  double multiplier_step = 1.0;
+  double mpc_dual_gate = std::numeric_limits<double>::infinity();
+  std::uint64_t multiplierUpdates() const { return multiplier_updates_; }
 
   // Cold start of the dual variables: every ν_e = 0, μ = mu_init, tolerances from μ.
   void resetMultipliers();
@@ -104,8 +122,9 @@ class SolverProxDDP : public SolverFDDP {
   double primal_infeasibility_ = 0.0;
   double dual_infeasibility_ = 0.0;
   double true_cost_ = 0.0;
-  bool data_at_current_point_ = false;  // the knots' values are those of xs_, us_
-  std::vector<double> weight_used_;     // w_k the estimates were last expressed with, T+1
+  bool data_at_current_point_ = false;    // the knots' values are those of xs_, us_
+  std::uint64_t multiplier_updates_ = 0;  // MPC updates taken (endSolve)
+  std::vector<double> weight_used_;       // w_k the estimates were last expressed with, T+1
   std::vector<ProxIterate> log_;
 };
 

@@ -48,6 +48,18 @@ struct LocomotionSettings {
   double w_cone = 1e2;
   double w_joint_limits = 1e4;
   bool torque_bounds = true;
+  // Constraint terms (CostSum::addConstraint): SolverProxDDP enforces them; other solvers see the
+  // penalty ½·w·dist² of their weight w. The friction cone (with the unilateral row
+  // λz ≥ min_normal_force) and the joint position limits are always constraint terms, with the
+  // weights above, so FDDP sees the penalties it always had. The others are added only when
+  // switched on:
+  double min_normal_force = 0.0;  // N, on every stance foot
+  bool torque_limits = false;     // u ∈ [−effort, effort] (Box-FDDP clamps instead)
+  bool velocity_limits = false;   // joint velocities within the URDF's velocity limits
+  bool swing_clearance = false;   // a swinging foot stays above the ground the plan assumes
+  double w_torque_limits = 1e2;
+  double w_velocity_limits = 1e2;
+  double w_swing_clearance = 1e4;
 };
 
 // One bit per foot (bit i = settings.feet[i] in stance).
@@ -100,6 +112,9 @@ class LocomotionProblem {
   int footFrame(int foot) const { return foot_frames_[foot]; }
   // The swing-foot target at knot k (valid where the foot swings at k).
   const Eigen::Vector3d& swingTarget(int k, int foot) const { return targets_[k][foot]; }
+  // Friction coefficient of every knot's cone, in place (allocation-free).
+  void setFriction(double mu);
+  double friction() const { return settings_.mu; }
   // A guess: x0 at every knot and quasi-static torques for each knot's contacts. Allocates.
   void standingGuess(const Eigen::VectorXd& x0, std::vector<Eigen::VectorXd>& xs,
                      std::vector<Eigen::VectorXd>& us) const;
@@ -107,7 +122,9 @@ class LocomotionProblem {
  private:
   struct KnotTerms {
     int state, control, base_velocity, joint_limits;
+    int torque_limits = -1, velocity_limits = -1;  // -1: not added
     std::array<int, 4> swing, force, cone;
+    std::array<int, 4> clearance{-1, -1, -1, -1};
   };
   std::shared_ptr<CostSum> makeCosts(KnotTerms& terms, bool terminal);
   void fitGroundPlane();
@@ -130,6 +147,9 @@ class LocomotionProblem {
   KnotTerms terminal_terms_{};
   std::shared_ptr<ShootingProblem> problem_;
   std::vector<std::array<Eigen::Vector3d, 4>> targets_;
+  // The ground height under each swinging foot per knot (its frame's standing height), the
+  // swing-clearance bound: the line from lift-off to touchdown height (−∞ at the lift-off knot).
+  std::vector<std::array<double, 4>> swing_ground_;
   std::array<Eigen::VectorXd, 16> holding_;  // control reference per stance mask
   // Blind terrain: where each foot last stood (its frame, world), and the plane fitted through
   // those four points. A swing lands at its own foot's last height, lowered where the plane

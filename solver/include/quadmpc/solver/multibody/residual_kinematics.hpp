@@ -124,6 +124,16 @@ class ResidualJointPosition final : public ResidualModelMultibody {
   void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
 };
 
+// r = v_joints (nj rows), for joint velocity limits.
+class ResidualJointVelocity final : public ResidualModelMultibody {
+ public:
+  ResidualJointVelocity(std::shared_ptr<const StateMultibody> state, int nu);
+  // The Jacobian is constant: set here, once.
+  std::unique_ptr<ResidualData> createData(DataCollectorAbstract* shared) const override;
+  void calc(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
+  void calcDiff(ResidualData& data, ConstVectorRef x, ConstVectorRef u) const override;
+};
+
 // Fills data.com/data.Jcom (and the subtree masses/centres) of pin from its placements and world
 // joint Jacobian, without another kinematics pass.
 void centerOfMassFromKinematics(const dynamics::Model& model, dynamics::Data& pin, bool jacobian);
