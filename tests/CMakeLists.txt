@@ -68,6 +68,17 @@ add_test(NAME tools.demo_report
   COMMAND ${QUADMPC_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/tools/demo_report/test_demo_report.py)
 set_tests_properties(tools.demo_report PROPERTIES LABELS "unit;demo-report" TIMEOUT 120)
 
+# The benchmark's modes run and print their JSON (a smoke test: nothing here is timed).
+add_test(NAME tools.bench_lq_proxddp
+  COMMAND $<TARGET_FILE:quadmpc-bench> lq --nx 8 --nu 3 --nc 4 --knots 10 --repeats 2 --method proxddp)
+set_tests_properties(tools.bench_lq_proxddp PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "\"total_ms\": {\"median\": [0-9.]+")
+add_test(NAME tools.bench_gait_proxddp
+  COMMAND $<TARGET_FILE:quadmpc-bench> gait --urdf ${PROJECT_SOURCE_DIR}/config/robots/q12/robot.urdf
+    --constrained --method proxddp --knots-per-step 5 --repeats 2)
+set_tests_properties(tools.bench_gait_proxddp PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "\"method\": \"proxddp\",\n  \"constrained\": true")
+
 # The executables the tsan preset runs: `cmake --build build/tsan --target threading_tests`.
 get_property(threading_tests GLOBAL PROPERTY QUADMPC_THREADING_TESTS)
 add_custom_target(threading_tests DEPENDS ${threading_tests})

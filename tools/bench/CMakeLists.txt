@@ -1,2 +1,4 @@
 # quadmpc-bench: times FDDP on locomotion problems (JSON on stdout).
-quadmpc_add_tool(quadmpc-bench SOURCES main.cpp options.cpp LIBS quadmpc::solver quadmpc::dynamics)
+quadmpc_add_tool(quadmpc-bench SOURCES main.cpp options.cpp random_lq.cpp
+  LIBS quadmpc::solver quadmpc::dynamics)
+

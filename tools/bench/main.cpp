@@ -1,6 +1,7 @@
 // quadmpc-bench: builds a locomotion problem for a URDF (a trot or walk from LocomotionProblem,
-// or the structure of Crocoddyl's quadruped walking benchmark) and times FDDP solves from the
-// same initial guess, printing the phase times (median, p90 over the repeats) as JSON.
+// or the structure of Crocoddyl's quadruped walking benchmark), or a random constrained LQ
+// (lq), and times FDDP, Box-FDDP or ProxDDP solves from the same initial guess, printing the
+// phase times (median, p90 over the repeats) as JSON.
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -12,7 +13,9 @@
 #include "quadmpc/dynamics/urdf.hpp"
 #include "quadmpc/solver/multibody/locomotion_problem.hpp"
 #include "quadmpc/solver/multibody/walking_benchmark.hpp"
-#include "quadmpc/solver/solver_fddp.hpp"
+#include "quadmpc/solver/solver_box_fddp.hpp"
+#include "quadmpc/solver/solver_proxddp.hpp"
+#include "random_lq.hpp"
 
 namespace quadmpc::bench {
 namespace {
@@ -69,7 +72,48 @@ Stat stat(std::vector<double> ms) {
   return {ms[n / 2], ms[std::min(n - 1, (n * 9) / 10)]};
 }
 
+std::unique_ptr<solver::SolverFDDP> makeSolver(const Options& o,
+                                               std::shared_ptr<solver::ShootingProblem> problem) {
+  if (o.method == "box-fddp") return std::make_unique<solver::SolverBoxFDDP>(problem);
+  if (o.method == "proxddp") return std::make_unique<solver::SolverProxDDP>(problem);
+  return std::make_unique<solver::SolverFDDP>(problem);
+}
+
+// The median and p90 of each sample, as the JSON object's members.
+void print(const char* key, const std::vector<double>& v, bool last) {
+  const Stat s = stat(v);
+  std::printf("  \"%s\": {\"median\": %.4f, \"p90\": %.4f}%s\n", key, s.median, s.p90,
+              last ? "" : ",");
+}
+
+// One backward and one forward pass of the constrained LQ, from a zero guess (one iteration:
+// the gaps, the initial state's included, close in it).
+int runLq(const Options& o) {
+  auto problem = randomConstrainedLQ(o.nx, o.nu, o.nc, o.knots, o.seed);
+  problem->setThreads(o.threads);
+  auto solver = makeSolver(o, problem);
+  for (int w = 0; w < 3; ++w) solver->solve({}, {}, 1);
+  std::vector<double> backward, forward, total;
+  for (int r = 0; r < o.repeats; ++r) {
+    solver->solve({}, {}, 1);
+    const auto& t = solver->timings();
+    backward.push_back(1e3 * t.backward);
+    forward.push_back(1e3 * t.forward);
+    total.push_back(1e3 * (t.backward + t.forward));
+  }
+  std::printf("{\n  \"mode\": \"lq\",\n  \"method\": \"%s\",\n", o.method.c_str());
+  std::printf("  \"nx\": %d,\n  \"nu\": %d,\n  \"nc\": %d,\n  \"knots\": %d,\n", o.nx, o.nu, o.nc,
+              o.knots);
+  std::printf("  \"threads\": %d,\n  \"repeats\": %d,\n", o.threads, o.repeats);
+  print("backward_ms", backward, false);
+  print("forward_ms", forward, false);
+  print("total_ms", total, true);
+  std::printf("}\n");
+  return 0;
+}
+
 int run(const Options& o) {
+  if (o.mode == "lq") return runLq(o);
   auto model = std::make_shared<const dynamics::Model>(dynamics::buildModelFromUrdf(o.urdf));
   const Eigen::VectorXd x0 = standingState(*model, o);
   std::shared_ptr<solver::ShootingProblem> problem;
@@ -90,6 +134,12 @@ int run(const Options& o) {
     settings.feet = o.feet;
     settings.knots = static_cast<int>(stance.size());
     settings.dt = o.dt;
+    if (o.constrained) {
+      settings.mu = 0.3;
+      settings.cone_facets = 8;
+      settings.min_normal_force = 1.0;
+      settings.torque_limits = settings.velocity_limits = settings.swing_clearance = true;
+    }
     loco = std::make_unique<solver::LocomotionProblem>(model, x0, settings);
     solver::LocomotionCommand cmd;
     cmd.vx = o.vx;
@@ -99,7 +149,8 @@ int run(const Options& o) {
     problem = loco->problem();
   }
   problem->setThreads(o.threads);
-  solver::SolverFDDP fddp(problem);
+  auto solver = makeSolver(o, problem);
+  solver::SolverFDDP& fddp = *solver;
   fddp.use_transition_factors = !o.dense_transitions;
   for (int w = 0; w < 3; ++w) fddp.solve(xs, us, o.iters);  // warm-up (thread pool, caches)
 
@@ -114,12 +165,9 @@ int run(const Options& o) {
     backward.push_back(t.backward * per);
     forward.push_back(t.forward * per);
   }
-  auto print = [](const char* key, const std::vector<double>& v, bool last) {
-    const Stat s = stat(v);
-    std::printf("  \"%s\": {\"median\": %.4f, \"p90\": %.4f}%s\n", key, s.median, s.p90,
-                last ? "" : ",");
-  };
   std::printf("{\n  \"mode\": \"%s\",\n", o.mode == "gait" ? o.gait.c_str() : o.mode.c_str());
+  std::printf("  \"method\": \"%s\",\n  \"constrained\": %s,\n", o.method.c_str(),
+              o.constrained ? "true" : "false");
   std::printf("  \"knots\": %d,\n  \"nx\": %d,\n  \"ndx\": %d,\n  \"nu\": %d,\n", problem->T() + 1,
               problem->nx(), problem->ndx(), problem->nuMax());
   std::printf("  \"threads\": %d,\n  \"iters\": %d,\n  \"repeats\": %d,\n", o.threads, o.iters,

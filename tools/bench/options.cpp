@@ -36,12 +36,16 @@ int toPositiveInt(const std::string& flag, const std::string& text) {
 }  // namespace
 
 const char* usage() {
-  return "usage: quadmpc-bench [crocoddyl-walk] --urdf FILE [--feet LF,RF,LH,RH]\n"
+  return "usage: quadmpc-bench [gait|crocoddyl-walk] --urdf FILE [--feet LF,RF,LH,RH]\n"
          "                     [--gait walk|trot] [--knots-per-step N] [--dt S] [--threads N]\n"
          "                     [--iters N] [--repeats N] [--vx M/S] [--posture HIP,THIGH,CALF]\n"
-         "                     [--dense-transitions]\n"
+         "                     [--dense-transitions] [--method fddp|box-fddp|proxddp]\n"
+         "                     [--constrained]\n"
+         "       quadmpc-bench lq [--nx N] [--nu N] [--nc N] [--knots N] [--threads N]\n"
+         "                     [--repeats N] [--seed N] [--method fddp|proxddp]\n"
          "Prints per-iteration, calc, calcDiff, backward and forward times (median, p90) as "
-         "JSON.\n";
+         "JSON; lq: one backward and forward pass of the constrained LQ (backward_ms, "
+         "forward_ms, total_ms).\n";
 }
 
 Options parseOptions(int argc, char** argv) {
@@ -54,8 +58,27 @@ Options parseOptions(int argc, char** argv) {
     };
     if (arg == "-h" || arg == "--help") {
       o.help = true;
-    } else if (arg == "crocoddyl-walk" || arg == "gait") {
+    } else if (arg == "crocoddyl-walk" || arg == "gait" || arg == "lq") {
       o.mode = arg;
+    } else if (arg == "--method") {
+      o.method = value();
+      if (o.method != "fddp" && o.method != "box-fddp" && o.method != "proxddp") {
+        throw std::invalid_argument("--method: expected fddp, box-fddp or proxddp, got " +
+                                    o.method);
+      }
+    } else if (arg == "--constrained") {
+      o.constrained = true;
+    } else if (arg == "--nx") {
+      o.nx = toPositiveInt(arg, value());
+    } else if (arg == "--nu") {
+      o.nu = toPositiveInt(arg, value());
+    } else if (arg == "--nc") {
+      const std::string text = value();
+      o.nc = text == "0" ? 0 : toPositiveInt(arg, text);
+    } else if (arg == "--knots") {
+      o.knots = toPositiveInt(arg, value());
+    } else if (arg == "--seed") {
+      o.seed = static_cast<unsigned>(toPositiveInt(arg, value()));
     } else if (arg == "--urdf") {
       o.urdf = value();
     } else if (arg == "--feet") {
@@ -90,7 +113,9 @@ Options parseOptions(int argc, char** argv) {
       throw std::invalid_argument("unknown argument: " + arg);
     }
   }
-  if (!o.help && o.urdf.empty()) throw std::invalid_argument("--urdf FILE is required");
+  if (!o.help && o.mode != "lq" && o.urdf.empty()) {
+    throw std::invalid_argument("--urdf FILE is required");
+  }
   return o;
 }
 

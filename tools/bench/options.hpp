@@ -6,7 +6,14 @@
 namespace quadmpc::bench {
 
 struct Options {
-  std::string mode = "gait";  // "gait" or "crocoddyl-walk"
+  std::string mode = "gait";    // "gait", "crocoddyl-walk" or "lq"
+  std::string method = "fddp";  // fddp | box-fddp | proxddp
+  // gait mode: the slippery-floor problem of the ProxDDP tests (friction 0.3, an 8-facet
+  // pyramid, torque and joint velocity limits and swing clearance as constraints).
+  bool constrained = false;
+  // lq mode: the random constrained LQ (random_lq.hpp).
+  int nx = 36, nu = 12, nc = 0, knots = 100;
+  unsigned seed = 1;
   std::string urdf;
   std::array<std::string, 4> feet{"FL_foot", "FR_foot", "RL_foot", "RR_foot"};  // LF,RF,LH,RH
   std::string gait = "trot";                          // walk | trot (gait mode)
