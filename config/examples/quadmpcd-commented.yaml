@@ -182,6 +182,9 @@ telemetry:
 #   enable: true              # default true when the section is present
 
 solver:                       # the whole-body FDDP MPC of the solver thread
+  method: box-fddp            # fddp | box-fddp (torques clamped to the URDF's effort limits) |
+                              # proxddp (constraints enforced by the proximal method of
+                              # multipliers; solver/README.md, "Constraints and ProxDDP")
   knots: 50                   # 2..100 knots over the horizon
   dt: 0.01                    # 0.001..0.1 s between knots (50 x 0.01 = 0.5 s horizon)
   iterations: 1               # 1..100 FDDP iterations per solve
@@ -203,3 +206,20 @@ solver:                       # the whole-body FDDP MPC of the solver thread
     swing_foot: 1000.0        # tracking of the swing trajectory
     friction_cone: 10.0
     terminal_scale: 10.0      # terminal weights = running weights x this
+  constraints:                # the conditions stated as constraints: proxddp enforces them,
+                              # fddp and box-fddp see them as penalties
+    cone_facets: 4            # 3..64 facets of the friction pyramid (8 with proxddp is closer)
+    min_normal_force: 0.0     # N, lambda_z >= this on every stance foot
+    torque_limits: false      # the URDF's effort limits (box-fddp clamps them anyway)
+    velocity_limits: false    # the URDF's joint velocity limits
+    swing_clearance: false    # swinging feet above the ground the plan assumes
+  proxddp:                    # the outer loop (solver/README.md)
+    mu_init: 1.0              # a scale of each constraint's penalty (1: the weights' own)
+    mu_min: 1.0e-6
+    mu_update_factor: 0.1     # mu <- this x mu when a solve's violation misses its tolerance
+    primal_tolerance: 1.0e-4  # N, rad, rad/s, m
+    dual_tolerance: 1.0e-2
+    update_multipliers_at_exit: true  # the MPC form: one damped multiplier step per solve
+    multiplier_step: 0.2      # 0..1, beta of nu <- (1 - beta) nu + beta nu_hat
+    multiplier_limit: 1000.0  # cap of a multiplier (KKT units)
+    dual_gate: 1.0e+30        # update only when the solve's |Qu|_inf is below this

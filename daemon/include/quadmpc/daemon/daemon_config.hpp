@@ -201,7 +201,9 @@ struct ProxDdpConfig {
   double dual_tolerance = 1e-2;    // ‖Qu‖∞ of an inner solve good enough for an outer step
   bool update_multipliers_at_exit = true;  // the multipliers' update at the end of every solve
   double multiplier_limit = 1e3;           // their cap (KKT units)
-  double multiplier_step = 1.0;            // β of ν_e ← (1 − β)·ν_e + β·ν̂
+  // β of ν_e ← (1 − β)·ν_e + β·ν̂. The full step (1) wound the multipliers up within seconds on
+  // lynx at friction 0.25 (plans diverged); 0.2 kept every lockstep run standing.
+  double multiplier_step = 0.2;
   double dual_gate = 1e30;                 // update only when the solve's ‖Qu‖∞ is below this
 };
 
