@@ -18,6 +18,8 @@ option(QUADMPC_NATIVE "Tune for the build machine (-march=native); off for porta
 option(QUADMPC_BUILD_TESTS "Build the test suite" ON)
 option(QUADMPC_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(QUADMPC_BUILD_SIM "Build the MuJoCo simulator and the MuJoCo cross-checks" ON)
+# The fuzz preset: the libFuzzer targets of tests/fuzz instead of the test suite (clang only).
+option(QUADMPC_FUZZ "Build the libFuzzer targets (tools/fuzz)" OFF)
 
 find_program(QUADMPC_CCACHE ccache)
 if(QUADMPC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -45,7 +47,9 @@ add_subdirectory(transport)
 add_subdirectory(daemon)
 add_subdirectory(tools)
 
-if(QUADMPC_BUILD_TESTS)
+if(QUADMPC_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(QUADMPC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

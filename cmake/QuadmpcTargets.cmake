@@ -3,7 +3,8 @@
 # Warnings and tuning for code written here (not for generated or third-party code).
 function(quadmpc_target_defaults target)
   target_compile_options(${target} PRIVATE
-    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor>
+    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wnon-virtual-dtor>
+    $<$<COMPILE_LANG_AND_ID:CXX,GNU>:-Wshadow=local>  # GCC's; clang (the fuzz preset) has not
     $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra>)
   if(QUADMPC_WERROR)
     target_compile_options(${target} PRIVATE -Werror)

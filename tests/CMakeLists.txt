@@ -55,6 +55,7 @@ add_subdirectory(sim)
 add_subdirectory(lockstep)
 add_subdirectory(setup)
 add_subdirectory(replay)
+add_subdirectory(fuzz)
 
 # tools/demo-report: its numbers against a synthetic run, its figures (matplotlib), and the
 # report without matplotlib.

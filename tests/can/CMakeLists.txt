@@ -17,8 +17,3 @@ if(TARGET quadmpc-canlog)
 endif()
 quadmpc_add_gtest(can_motor_bus_test SOURCES motor_bus_test.cpp LIBS quadmpc::can)
 quadmpc_add_gtest(can_cubemars_bus_test SOURCES cubemars_bus_test.cpp LIBS quadmpc::can TIMEOUT 60)
-
-# The libFuzzer targets (clang-14), run briefly so every CI run fuzzes a little.
-add_test(NAME can.fuzz_briefly
-  COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz-can 10 ${CMAKE_BINARY_DIR}/fuzz-can)
-set_tests_properties(can.fuzz_briefly PROPERTIES LABELS "fuzz" TIMEOUT 400)
