@@ -20,12 +20,20 @@ target_include_directories(quadmpc_daemon_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(quadmpc_daemon_core PUBLIC quadmpc::dynamics)
 quadmpc_target_defaults(quadmpc_daemon_core)
 
-# quadmpc_daemon_app: the config loader and the threads of the process (CAN, DDS, spdlog,
-# systemd); main.cpp is only the command line.
+# quadmpc_daemon_config: the config loader, on its own so that its fuzz target (fuzz/) builds
+# without the solver.
+add_library(quadmpc_daemon_config STATIC src/daemon_config.cpp)
+target_include_directories(quadmpc_daemon_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(quadmpc_daemon_config
+  PUBLIC quadmpc_daemon_core quadmpc::can quadmpc::dds
+  PRIVATE yaml-cpp fmt::fmt)
+quadmpc_target_defaults(quadmpc_daemon_config)
+
+# quadmpc_daemon_app: the threads of the process (CAN, DDS, spdlog, systemd); main.cpp is only
+# the command line.
 find_package(Threads REQUIRED)
 find_library(QUADMPC_SYSTEMD_LIBRARY systemd REQUIRED)
 add_library(quadmpc_daemon_app STATIC
-  src/daemon_config.cpp
   src/control_loop.cpp
   src/io_thread.cpp
   src/mpc_planner.cpp
@@ -34,8 +42,8 @@ add_library(quadmpc_daemon_app STATIC
   src/viewer_publisher.cpp)
 target_include_directories(quadmpc_daemon_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadmpc_daemon_app
-  PUBLIC quadmpc_daemon_core quadmpc::solver quadmpc::can quadmpc::dds
-  PRIVATE yaml-cpp fmt::fmt spdlog::spdlog ${QUADMPC_SYSTEMD_LIBRARY} Threads::Threads)
+  PUBLIC quadmpc_daemon_config quadmpc_daemon_core quadmpc::solver quadmpc::can quadmpc::dds
+  PRIVATE fmt::fmt spdlog::spdlog ${QUADMPC_SYSTEMD_LIBRARY} Threads::Threads)
 quadmpc_target_defaults(quadmpc_daemon_app)
 
 quadmpc_add_tool(quadmpcd SOURCES main.cpp

@@ -12,8 +12,9 @@
 #include <sstream>
 
 #include "quadmpc/can/bus_load.hpp"
-#include "quadmpc/daemon/mpc_planner.hpp"
+#include "quadmpc/daemon/policy.hpp"
 #include "quadmpc/daemon/robot_scale.hpp"
+#include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 
 namespace quadmpc::daemon {
@@ -624,17 +625,22 @@ RobotBinding bindToModel(const DaemonConfig& c, const dynamics::Model& model,
 DaemonConfig loadDaemonConfig(const std::string& path,
                               const std::vector<std::string>& bus_overrides,
                               const std::vector<std::string>& settings) {
-  std::vector<std::string> errors;
-  DaemonConfig c;
-  c.path = path;
   std::ifstream in(path);
   if (!in) throw DaemonConfigError({fmt::format("{}: cannot read the file", path)});
   std::stringstream text;
   text << in.rdbuf();
+  return parseDaemonConfig(text.str(), path, bus_overrides, settings);
+}
 
+DaemonConfig parseDaemonConfig(std::string text, const std::string& path,
+                               const std::vector<std::string>& bus_overrides,
+                               const std::vector<std::string>& settings) {
+  std::vector<std::string> errors;
+  DaemonConfig c;
+  c.path = path;
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw DaemonConfigError({fmt::format("{}: not valid YAML: {}", path, e.what())});
   }
@@ -644,7 +650,7 @@ DaemonConfig loadDaemonConfig(const std::string& path,
     if (!errors.empty()) throw DaemonConfigError(std::move(errors));
     YAML::Emitter out;
     out << root;
-    text.str(out.c_str());
+    text = out.c_str();
   }
 
   static const std::set<std::string> sections = {
@@ -657,7 +663,7 @@ DaemonConfig loadDaemonConfig(const std::string& path,
 
   bool have_motors = false;
   try {
-    c.motors = can::parse_motor_table(text.str(), path);
+    c.motors = can::parse_motor_table(text, path);
     have_motors = true;
   } catch (const can::MotorConfigError& e) {
     errors.push_back(e.what());
@@ -777,6 +783,19 @@ EstimatorSettings estimatorSettingsFor(const EstimatorSettings& given, double le
   derive(e.foot_velocity_noise, 0.12);
   derive(e.foot_height_noise, 0.012);
   return e;
+}
+
+Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(model.nq + model.nv);
+  x.head(model.nq) = dynamics::neutral(model);
+  x[2] = config.robot.standing_height;
+  for (int j = 0; j < model.nj(); ++j) {
+    const auto it = config.robot.standing_joints.find(model.joint_names[j]);
+    if (it == config.robot.standing_joints.end())
+      throw std::invalid_argument("no standing angle for joint " + model.joint_names[j]);
+    x[7 + j] = it->second;
+  }
+  return x;
 }
 
 dynamics::Model buildRobotModel(const DaemonConfig& config) {

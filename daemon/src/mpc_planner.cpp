@@ -85,19 +85,6 @@ solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj
   return out;
 }
 
-Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model) {
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(model.nq + model.nv);
-  x.head(model.nq) = dynamics::neutral(model);
-  x[2] = config.robot.standing_height;
-  for (int j = 0; j < model.nj(); ++j) {
-    const auto it = config.robot.standing_joints.find(model.joint_names[j]);
-    if (it == config.robot.standing_joints.end())
-      throw std::invalid_argument("no standing angle for joint " + model.joint_names[j]);
-    x[7 + j] = it->second;
-  }
-  return x;
-}
-
 FootholdConfig footholdConfig(const DaemonConfig& config, const dynamics::Model& model) {
   const Eigen::VectorXd x = standingState(config, model);
   dynamics::Data data(model);

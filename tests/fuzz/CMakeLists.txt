@@ -48,6 +48,13 @@ quadmpc_add_fuzzer(candump SOURCES ${can}/fuzz_candump_line.cpp LIBS quadmpc::ca
 quadmpc_add_fuzzer(mit SOURCES ${can}/fuzz_mit_frames.cpp LIBS quadmpc::can
   CORPUS ${can}/corpus/mit MAX_LEN 512)
 
+# The config loader, seeded with the shipped configs too; robot.urdf resolves against config/.
+file(GLOB shipped_configs ${PROJECT_SOURCE_DIR}/config/*.yaml)
+quadmpc_add_fuzzer(daemon_config SOURCES ${PROJECT_SOURCE_DIR}/daemon/fuzz/fuzz_daemon_config.cpp
+  LIBS quadmpc_daemon_config CORPUS ${PROJECT_SOURCE_DIR}/daemon/fuzz/corpus/daemon_config
+  SEEDS ${shipped_configs} ${PROJECT_SOURCE_DIR}/config/examples/quadmpcd-commented.yaml
+  MAX_LEN 16384 DEFINITIONS QUADMPC_FUZZ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
 if(QUADMPC_FUZZ)
   file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/fuzzers.txt INPUT ${QUADMPC_FUZZERS_LIST})
 endif()

@@ -221,6 +221,11 @@ struct DaemonConfig {
 DaemonConfig loadDaemonConfig(const std::string& path,
                               const std::vector<std::string>& bus_overrides = {},
                               const std::vector<std::string>& settings = {});
+// The same from the file's text (what the fuzz target feeds): `path` names the file in messages
+// and is where relative paths (robot.urdf) are resolved from; it need not exist.
+DaemonConfig parseDaemonConfig(std::string text, const std::string& path,
+                               const std::vector<std::string>& bus_overrides = {},
+                               const std::vector<std::string>& settings = {});
 
 // What validation against the robot model needs beyond the config itself; built by
 // loadDaemonConfig and kept by the daemon.
@@ -236,6 +241,8 @@ RobotBinding bindToModel(const DaemonConfig& config, const dynamics::Model& mode
 
 // The robot's model as the daemon uses it: the URDF plus the config's joint armature.
 dynamics::Model buildRobotModel(const DaemonConfig& config);
+// The standing state [q; v] of the config's standing pose, in the model's joint order.
+Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model);
 
 // The size-scaled defaults, for a robot whose standing base height is h (m) under gravity g:
 // the commands: limits a file leaves out, and the gaits: defaults.

@@ -83,8 +83,6 @@ double horizonKnotDt(double solver_dt, int knots, double period_s);
 
 // The locomotion settings the daemon's config describes (knots, dt, friction, weights).
 solver::LocomotionSettings locomotionSettings(const DaemonConfig& config, int nj);
-// The standing state [q; v] of the config's standing pose, in the model's joint order.
-Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model);
 // The foothold planner of the config: hips where the standing pose puts the feet, the gaits'
 // body height, capture gain and step limit.
 FootholdConfig footholdConfig(const DaemonConfig& config, const dynamics::Model& model);
