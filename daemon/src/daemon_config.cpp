@@ -26,6 +26,16 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return out;
 }
 
+// A map key as text. YAML allows any node as a key (`? [a, b]: 1`, `? {a: 1}: 2`), where
+// as<std::string>() throws; a config's keys are names, so such a key gets its YAML text, which
+// matches no name and is reported as unknown.
+std::string keyName(const YAML::Node& key) {
+  if (key.IsScalar()) return key.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << key;
+  return out.c_str();
+}
+
 // Reads one YAML map section, recording "FILE: KEY: REASON" for every bad or unknown key.
 class Section {
  public:
@@ -96,7 +106,7 @@ class Section {
   void rejectUnknown() const {
     if (!present()) return;
     for (const auto& kv : node_) {
-      const auto name = kv.first.as<std::string>();
+      const auto name = keyName(kv.first);
       if (!seen_.count(name)) error(key(name), "unknown key");
     }
   }
@@ -118,7 +128,7 @@ void jointNumbers(const YAML::Node& node, const std::string& key, const std::str
     return;
   }
   for (const auto& kv : node) {
-    const auto name = kv.first.as<std::string>();
+    const auto name = keyName(kv.first);
     try {
       const double v = kv.second.as<double>();
       if (!std::isfinite(v)) {
@@ -152,7 +162,13 @@ void parseRobot(const YAML::Node& root, const std::string& file, const std::stri
     if (!feet.IsSequence() || feet.size() != kNumFeet) {
       s.error("robot.feet", "must list 4 foot links (FL, FR, RL, RR)");
     } else {
-      for (int f = 0; f < kNumFeet; ++f) c.robot.feet[f] = feet[f].as<std::string>();
+      for (int f = 0; f < kNumFeet; ++f) {
+        if (feet[f].IsScalar()) {
+          c.robot.feet[f] = feet[f].Scalar();
+        } else {
+          s.error("robot.feet", fmt::format("entry {} must be a link name", f + 1));
+        }
+      }
     }
   }
   s.number("armature", c.robot.armature, 0.0, 10.0);
@@ -271,7 +287,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
         s.error("safety.joint_limits", "must map joint names to [lower, upper]");
       } else {
         for (const auto& kv : limits) {
-          const auto name = kv.first.as<std::string>();
+          const auto name = keyName(kv.first);
           const auto key = "safety.joint_limits." + name;
           if (!kv.second.IsSequence() || kv.second.size() != 2) {
             s.error(key, "must be [lower, upper]");
@@ -657,7 +673,7 @@ DaemonConfig parseDaemonConfig(std::string text, const std::string& path,
       "buses",    "motors", "robot",     "simulator", "control",   "imu",    "safety",
       "commands", "gaits",  "estimator", "threads",   "telemetry", "solver", "security"};
   for (const auto& kv : root) {
-    const auto name = kv.first.as<std::string>();
+    const auto name = keyName(kv.first);
     if (!sections.count(name)) errors.push_back(fmt::format("{}: {}: unknown section", path, name));
   }
 

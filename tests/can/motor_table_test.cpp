@@ -126,6 +126,10 @@ TEST(MotorTable, ErrorsNameTheFileTheMotorAndTheProblem) {
        "motors: [{joint: j, bus: A, can_id: 1, master_id: 17, model: DM-J4310}]",
        "'A' is listed twice"},
       {"buses: [unclosed", "not valid YAML"},
+      // A YAML list as a key: it escaped as YAML::BadConversion (found by fuzz_daemon_config).
+      {bus + "motors:\n  - joint: j\n    bus: A\n    can_id: 1\n    master_id: 17\n"
+             "    model: DM-J4310\n    ? [x]\n    : 3",
+       "a key must be a name"},
   };
   for (const Case& c : cases) {
     const std::string what = error_of(c.yaml);

@@ -193,6 +193,24 @@ TEST(DaemonConfig, EachBrokenConfigGivesItsSpecificMessage) {
        "  max_step: 0.2 ",
        "  max_step: 2.0 ",
        {"gaits.max_step: 2 is outside [0.01, 0.5]"}},
+      // YAML allows a map or a list as a key; they used to escape as YAML::BadConversion and
+      // end quadmpcd with an uncaught exception (found by fuzz_daemon_config).
+      {"complex-key",
+       "    base_orientation: 100.0\n",
+       "    ? [base_orientation]\n    : 100.0\n",
+       {"solver.weights.[base_orientation]: unknown key"}},
+      {"complex-key-in-a-motor",
+       "  - joint: FL_hip_joint\n",
+       "  - ? {joint: FL_hip_joint}\n    : 1\n    joint: FL_hip_joint\n",
+       {"a key must be a name, not a YAML map or list"}},
+      {"complex-section-name",
+       "\nmotors:\n",
+       "\n? [imu]\n: 1\nmotors:\n",
+       {"[imu]: unknown section"}},
+      {"foot-not-a-name",
+       "feet: [FL_foot, FR_foot, RL_foot, RR_foot]",
+       "feet: [FL_foot, FR_foot, RL_foot, {RR: foot}]",
+       {"robot.feet: entry 4 must be a link name"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

@@ -30,7 +30,9 @@ class Context {
 void reject_unknown_keys(const YAML::Node& map, std::initializer_list<std::string_view> known,
                          const Context& ctx) {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    // YAML allows a map or a list as a key, where as<std::string>() would throw.
+    if (!kv.first.IsScalar()) ctx.fail("a key must be a name, not a YAML map or list");
+    const std::string key = kv.first.Scalar();
     bool ok = false;
     for (std::string_view k : known) ok = ok || k == key;
     if (!ok) {
