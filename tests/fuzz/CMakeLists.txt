@@ -55,6 +55,14 @@ quadmpc_add_fuzzer(daemon_config SOURCES ${PROJECT_SOURCE_DIR}/daemon/fuzz/fuzz_
   SEEDS ${shipped_configs} ${PROJECT_SOURCE_DIR}/config/examples/quadmpcd-commented.yaml
   MAX_LEN 16384 DEFINITIONS QUADMPC_FUZZ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
+# URDF to Model, seeded with the robots' URDFs and the dynamics tests' third-party-style ones.
+find_package(console_bridge REQUIRED)
+file(GLOB robot_urdfs ${PROJECT_SOURCE_DIR}/config/robots/*/robot.urdf
+  ${PROJECT_SOURCE_DIR}/tests/dynamics/fixtures/*.urdf)
+quadmpc_add_fuzzer(urdf SOURCES ${PROJECT_SOURCE_DIR}/dynamics/fuzz/fuzz_urdf.cpp
+  LIBS quadmpc::dynamics ${console_bridge_LIBRARIES}
+  CORPUS ${PROJECT_SOURCE_DIR}/dynamics/fuzz/corpus/urdf SEEDS ${robot_urdfs} MAX_LEN 32768)
+
 if(QUADMPC_FUZZ)
   file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/fuzzers.txt INPUT ${QUADMPC_FUZZERS_LIST})
 endif()
