@@ -15,6 +15,12 @@ namespace quadmpc::dynamics {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Beyond these a number is a typo (no robot is a kilometre long or a thousand tonnes heavy),
+// and the algorithms' sums of products of such numbers overflow to infinity: a joint 1e308 m
+// out, or a 1e308 kg link, gave a non-finite mass matrix (found with fuzz_urdf).
+constexpr double kMaxLength = 1e3;   // m, of an <origin>
+constexpr double kMaxMass = 1e6;     // kg
+constexpr double kMaxInertia = 1e6;  // kg m², of an <inertia> entry
 // Below this a link's mass is a placeholder (KDL-era descriptions give frame-only links 1e-6 kg
 // so that tools which refused massless links would load them).
 constexpr double kPlaceholderMass = 1e-4;
@@ -47,6 +53,15 @@ class TreeBuilder {
     throw ModelError("URDF " + source_ + ": " + what);
   }
 
+  void checkOrigin(const urdf::Pose& origin, const std::string& element) const {
+    for (const double x : {origin.position.x, origin.position.y, origin.position.z}) {
+      if (!(std::abs(x) <= kMaxLength)) {
+        fail(element + ": <origin> xyz " + number(x) + " m is beyond +-" + number(kMaxLength) +
+             " m");
+      }
+    }
+  }
+
   // The link's own inertia in its frame; zero mass when it has no <inertial> or a zero mass
   // (sensor and camera frames, "shoulder" frames). Only what no merge can make right fails
   // here; whether the inertia is physical is judged on the composite body (validateBodies).
@@ -58,6 +73,11 @@ class TreeBuilder {
     Ilocal << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     if (!std::isfinite(in.mass) || !Ilocal.allFinite()) {
       fail("link '" + link.name + "': <inertial> has a value that is not a finite number");
+    }
+    checkOrigin(in.origin, "link '" + link.name + "'");
+    if (!(in.mass <= kMaxMass) || !(Ilocal.cwiseAbs().maxCoeff() <= kMaxInertia)) {
+      fail("link '" + link.name + "': <inertial> has a mass above " + number(kMaxMass) +
+           " kg or an inertia above " + number(kMaxInertia) + " kg m^2");
     }
     if (in.mass < 0.0) {
       fail("link '" + link.name + "': <mass> is negative (" + number(in.mass) +
@@ -99,6 +119,7 @@ class TreeBuilder {
   void walkChildren(const urdf::Link& link, int body, const SE3& bMlink) {
     for (const auto& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = findLink(joint->child_link_name);
+      checkOrigin(joint->parent_to_joint_origin_transform, "joint '" + joint->name + "'");
       const SE3 bMjoint = bMlink * toSE3(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
         case urdf::Joint::FIXED: {
@@ -136,8 +157,10 @@ class TreeBuilder {
     b.joint_type =
         joint.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
     Vector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (!(axis.norm() > 1e-9)) fail("joint '" + joint.name + "': <axis> has zero length");
-    b.axis = axis.normalized();
+    // stableNorm: the plain norm of (1e200, 1e200, 0) overflows, and normalized() then gave a
+    // zero axis (found with fuzz_urdf).
+    if (!(axis.stableNorm() > 1e-9)) fail("joint '" + joint.name + "': <axis> has zero length");
+    b.axis = axis.stableNormalized();
     b.placement = placement;
     b.nq = 1;
     b.nv = 1;

@@ -197,3 +197,34 @@ TEST(UrdfInertiaValidation, ANegativeMassFailsNamingTheLink) {
 }
 
 }  // namespace
+
+// Found with fuzz_urdf: an axis whose plain norm overflows loaded as a zero axis, and numbers no
+// robot has (a joint 1e308 m out, a 1e308 kg link) gave a non-finite mass matrix.
+TEST(UrdfNumbers, AHugeAxisIsNormalizedWithoutOverflow) {
+  const qd::Model m = qd::buildModelFromUrdfString(
+      robot("<link name='base'>" + inertial(2.0, kBoxInertia) + "</link><link name='shank'>" +
+            inertial(0.3, kSmallInertia) + "</link>" +
+            revolute("knee", "base", "shank", "1e200 1e200 0")),
+      "test.urdf");
+  EXPECT_NEAR(m.bodies[1].axis.x(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(m.bodies[1].axis.y(), std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(m.bodies[1].axis.z(), 0.0);
+}
+
+TEST(UrdfNumbers, LengthsAndMassesNoRobotHasAreErrors) {
+  const std::string base = "<link name='base'>" + inertial(2.0, kBoxInertia) + "</link>";
+  const std::string joint_far =
+      "<joint name='far' type='fixed'><parent link='base'/><child link='tip'/>"
+      "<origin xyz='1e308 0 0'/></joint><link name='tip'/>";
+  EXPECT_NE(error(robot(base + joint_far)).find("joint 'far': <origin> xyz 1e+308 m is beyond"),
+            std::string::npos)
+      << error(robot(base + joint_far));
+  const std::string heavy = "<link name='base'><inertial><mass value='1e308'/><inertia " +
+                            std::string(kBoxInertia) + "/></inertial></link>";
+  EXPECT_NE(error(robot(heavy)).find("link 'base': <inertial> has a mass above"), std::string::npos)
+      << error(robot(heavy));
+  const std::string far_com =
+      "<link name='base'>" + inertial(2.0, kBoxInertia, "<origin xyz='0 0 -1e200'/>") + "</link>";
+  EXPECT_NE(error(robot(far_com)).find("link 'base': <origin> xyz -1e+200 m"), std::string::npos)
+      << error(robot(far_com));
+}
