@@ -8,6 +8,8 @@
 #include <quadmpc/dds/telemetry_writers.hpp>
 #include <quadmpc/dds/topic_names.hpp>
 
+#include <limits>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -141,6 +143,52 @@ TEST_F(Telemetry, ImuInputReturnsTheNewestSample) {
   EXPECT_EQ(newest->stamp_ns, 3'000'000'000);
   EXPECT_DOUBLE_EQ(newest->angular_velocity[2], 0.3);
   EXPECT_FALSE(input.poll().has_value());  // nothing new since
+}
+
+// One NaN in a reading would stay in the estimator's Kalman state for good: such samples, and
+// huge ones that overflow in its rotations, are dropped and counted.
+TEST(ImuReading, NonFiniteAndHugeReadingsAreUnusable) {
+  msg::Imu imu{};
+  imu.orientation = {0.0, 0.0, 0.0, 1.0};
+  imu.linear_acceleration.z = 9.81;
+  EXPECT_TRUE(usable_imu_sample(imu).has_value());
+  auto broken = [&](auto&& edit) {
+    msg::Imu b = imu;
+    edit(b);
+    return !usable_imu_sample(b).has_value();
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(broken([&](msg::Imu& b) { b.angular_velocity.y = nan; }));
+  EXPECT_TRUE(broken([&](msg::Imu& b) { b.linear_acceleration.x = -inf; }));
+  EXPECT_TRUE(broken([&](msg::Imu& b) { b.orientation.w = nan; }));
+  EXPECT_TRUE(broken([&](msg::Imu& b) { b.linear_acceleration.z = 1e308; }));
+  EXPECT_TRUE(broken([&](msg::Imu& b) { b.angular_velocity.z = kMaxImuRate * 1.01; }));
+  EXPECT_FALSE(broken([&](msg::Imu& b) { b.orientation_covariance[0] = nan; }));  // unused
+}
+
+TEST_F(Telemetry, ImuInputDropsUnusableSamples) {
+  ImuInput input(participant_);
+  Topic<msg::Imu> topic(participant_, topics::kImu);
+  Writer<msg::Imu> writer(participant_, topic, Qos::telemetry());
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  msg::Imu imu{};
+  imu.header.frame_id = borrow("imu");
+  imu.orientation.w = 1.0;
+  imu.header.stamp = {1, 0};
+  ASSERT_TRUE(writer.write(imu).ok());
+  msg::Imu bad = imu;
+  bad.header.stamp = {2, 0};
+  bad.linear_acceleration.x = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(writer.write(bad).ok());
+  std::optional<ImuSample> newest;
+  for (int i = 0; i < 500 && input.dropped() == 0; ++i) {
+    if (auto got = input.poll()) newest = got;
+    std::this_thread::sleep_for(2ms);
+  }
+  EXPECT_EQ(input.dropped(), 1u);
+  ASSERT_TRUE(newest);  // the good sample, not the NaN one that came after it
+  EXPECT_EQ(newest->stamp_ns, 1'000'000'000);
 }
 
 TEST_F(Telemetry, SetupErrorsAreExceptionsNamingTheTopic) {

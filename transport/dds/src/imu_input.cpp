@@ -1,7 +1,11 @@
+#include <quadmpc/dds/command_input.hpp>
 #include <quadmpc/dds/imu_input.hpp>
 #include <quadmpc/dds/topic_names.hpp>
 
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace quadmpc::dds {
 
@@ -17,8 +21,30 @@ std::optional<ImuSample> ImuInput::poll() {
       return newest;
     }
     if (!took.value()) return newest;
-    newest = to_imu_sample(*sample_);
+    if (const auto reading = usable_imu_sample(*sample_)) {
+      newest = reading;
+      continue;
+    }
+    ++dropped_;
+    std::uint64_t held_back = 0;
+    if (drop_log_.allow(monotonic_now_ns(), held_back))
+      spdlog::warn("imu input: dropped a sample with a value that is not finite ({} so far)",
+                   dropped_);
   }
+}
+
+std::optional<ImuSample> usable_imu_sample(const msg::Imu& imu) noexcept {
+  const ImuSample s = to_imu_sample(imu);
+  // Written so that NaN fails too.
+  const auto within = [](const auto& values, double bound) {
+    return std::all_of(values.begin(), values.end(),
+                       [bound](double v) { return std::abs(v) <= bound; });
+  };
+  if (!within(s.orientation_wxyz, kMaxImuQuaternionComponent) ||
+      !within(s.angular_velocity, kMaxImuRate) ||
+      !within(s.linear_acceleration, kMaxImuAcceleration))
+    return std::nullopt;
+  return s;
 }
 
 void ImuInput::attach(WaitSet& waitset, std::intptr_t token) {
