@@ -63,6 +63,13 @@ quadmpc_add_fuzzer(urdf SOURCES ${PROJECT_SOURCE_DIR}/dynamics/fuzz/fuzz_urdf.cp
   LIBS quadmpc::dynamics ${console_bridge_LIBRARIES}
   CORPUS ${PROJECT_SOURCE_DIR}/dynamics/fuzz/corpus/urdf SEEDS ${robot_urdfs} MAX_LEN 32768)
 
+# The commands: CommandFilter on decoded samples, and the samples' bytes through Cyclone.
+set(dds ${PROJECT_SOURCE_DIR}/transport/dds/fuzz)
+quadmpc_add_fuzzer(command_filter SOURCES ${dds}/fuzz_command_filter.cpp LIBS quadmpc::dds
+  CORPUS ${dds}/corpus/command_filter MAX_LEN 1024)
+quadmpc_add_fuzzer(command_cdr SOURCES ${dds}/fuzz_command_cdr.cpp LIBS quadmpc::dds Eigen3::Eigen
+  CORPUS ${dds}/corpus/command_cdr MAX_LEN 1024)
+
 if(QUADMPC_FUZZ)
   file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/fuzzers.txt INPUT ${QUADMPC_FUZZERS_LIST})
 endif()
