@@ -40,16 +40,21 @@ class CheckedFilter {
 
   void gait(const GaitRequest& raw) {
     const CommandSnapshot before = filter_.snapshot();
+    GaitRequest meant = raw;  // what the sender asks for, a 0 standing for the default
+    if (meant.step_period == 0.0) meant.step_period = initial_.step_period;
+    if (meant.duty_factor == 0.0) meant.duty_factor = initial_.duty_factor;
+    if (meant.step_height == 0.0) meant.step_height = initial_.step_height;
+    if (meant.body_height == 0.0) meant.body_height = initial_.body_height;
+    const bool valid = !filter_.check_gait(meant);
     const bool accepted = filter_.on_gait(raw, now_);
+    require(accepted == valid);
     if (accepted) {
       const GaitParameters& g = filter_.snapshot().gait;
-      require(static_cast<std::uint8_t>(g.mode) == raw.mode);
-      require(static_cast<std::uint8_t>(g.gait) == raw.gait);
-      require(g.step_period == (raw.step_period == 0.0 ? initial_.step_period : raw.step_period));
-      require(g.duty_factor == (raw.duty_factor == 0.0 ? initial_.duty_factor : raw.duty_factor));
-      require(g.step_height == (raw.step_height == 0.0 ? initial_.step_height : raw.step_height));
-      require(g.body_height == (raw.body_height == 0.0 ? initial_.body_height : raw.body_height));
-      require(same(filter_.snapshot().velocity, raw.velocity.velocity()));
+      require(static_cast<std::uint8_t>(g.mode) == meant.mode);
+      require(static_cast<std::uint8_t>(g.gait) == meant.gait);
+      require(g.step_period == meant.step_period && g.duty_factor == meant.duty_factor);
+      require(g.step_height == meant.step_height && g.body_height == meant.body_height);
+      require(same(filter_.snapshot().velocity, meant.velocity.velocity()));
     }
     settled(before, accepted);
   }

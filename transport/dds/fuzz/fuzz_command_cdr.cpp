@@ -9,7 +9,8 @@
 // (00 00 / 00 01: XCDR1 big / little endian; 00 06 / 00 07: XCDR2).
 // Checked: a payload Cyclone accepts decodes without a memory error; re-encoding it
 // (dds_stream_write) gives a payload that is accepted and re-encodes to the same bytes; decoded
-// commands go through the daemon's conversion into CommandFilter (CheckedFilter's invariants).
+// commands go through the daemon's conversion into CommandFilter (CheckedFilter's invariants),
+// and IMU readings through the daemon's check (usable_imu_sample).
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
 #include <dds/ddsi/q_protocol.h>

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Writes the seed corpus of fuzz_command_cdr: samples as quadmpc-ctl, ROS 2 tools and IMU
-drivers put them on the wire (XCDR1 little and big endian, XCDR2), and a few broken ones.
+"""Writes the hand-made seeds of fuzz_command_cdr: samples as quadmpc-ctl, ROS 2 tools and IMU
+drivers put them on the wire (XCDR1 little and big endian, XCDR2), and a few broken ones. The
+corpus also keeps inputs the fuzzer found (imu_xcdr2_short).
 
     transport/dds/fuzz/make_cdr_seeds.py OUT_DIR
 
