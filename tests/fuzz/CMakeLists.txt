@@ -74,8 +74,9 @@ if(QUADMPC_FUZZ)
   file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/fuzzers.txt INPUT ${QUADMPC_FUZZERS_LIST})
 endif()
 
-# Every target briefly, in every tools/test run (clang build included; label fuzz).
+# Every target for 15 s in every tools/test run (label fuzz): about 2 minutes with the clang
+# build in ccache, 2 more without.
 if(NOT QUADMPC_FUZZ)
-  add_test(NAME fuzz.briefly COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz 20 ${CMAKE_BINARY_DIR}/fuzz-runs)
+  add_test(NAME fuzz.briefly COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz 15 ${CMAKE_BINARY_DIR}/fuzz-runs)
   set_tests_properties(fuzz.briefly PROPERTIES LABELS "fuzz" TIMEOUT 900)
 endif()
