@@ -21,6 +21,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxLength = 1e3;   // m, of an <origin>
 constexpr double kMaxMass = 1e6;     // kg
 constexpr double kMaxInertia = 1e6;  // kg m², of an <inertia> entry
+constexpr int kMaxDepth = 1000;      // links from the root to a leaf
+// urdfdom recurses once per link of a chain too: 200 000 links overflowed the stack inside it
+// (found with fuzz_urdf). Counted in the text, before it parses.
+constexpr std::size_t kMaxLinks = 10000;
 // Below this a link's mass is a placeholder (KDL-era descriptions give frame-only links 1e-6 kg
 // so that tools which refused massless links would load them).
 constexpr double kPlaceholderMass = 1e-4;
@@ -112,11 +116,15 @@ class TreeBuilder {
     model_.bodies.push_back(b);
     merged_links_.push_back({link.name});
     addFrame(link.name, FrameType::Body, 0, SE3::Identity());
-    walkChildren(link, 0, SE3::Identity());
+    walkChildren(link, 0, SE3::Identity(), 1);
   }
 
-  // Children of `link`, which rides on body `body` at placement `bMlink`.
-  void walkChildren(const urdf::Link& link, int body, const SE3& bMlink) {
+  // Children of `link`, which rides on body `body` at placement `bMlink`, `depth` links below
+  // the root.
+  void walkChildren(const urdf::Link& link, int body, const SE3& bMlink, int depth) {
+    // The walk recurses once per link: a chain of 20 000 links overflowed the stack (found with
+    // fuzz_urdf). No robot is anywhere near this deep.
+    if (depth > kMaxDepth) fail("the tree is deeper than " + std::to_string(kMaxDepth) + " links");
     for (const auto& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = findLink(joint->child_link_name);
       checkOrigin(joint->parent_to_joint_origin_transform, "joint '" + joint->name + "'");
@@ -130,13 +138,13 @@ class TreeBuilder {
             model_.bodies[body].inertia = model_.bodies[body].inertia + own.transformed(bMjoint);
           }
           merged_links_[body].push_back(child->name);
-          walkChildren(*child, body, bMjoint);
+          walkChildren(*child, body, bMjoint, depth + 1);
           break;
         }
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::PRISMATIC:
-          addMovingBody(*joint, *child, body, bMjoint);
+          addMovingBody(*joint, *child, body, bMjoint, depth + 1);
           break;
         case urdf::Joint::FLOATING:
         case urdf::Joint::PLANAR:
@@ -149,7 +157,7 @@ class TreeBuilder {
   }
 
   void addMovingBody(const urdf::Joint& joint, const urdf::Link& child, int parent,
-                     const SE3& placement) {
+                     const SE3& placement, int depth) {
     Body b;
     b.name = child.name;
     b.joint_name = joint.name;
@@ -183,7 +191,7 @@ class TreeBuilder {
 
     addFrame(joint.name, FrameType::Joint, index, SE3::Identity());
     addFrame(child.name, FrameType::Body, index, SE3::Identity());
-    walkChildren(child, index, SE3::Identity());
+    walkChildren(child, index, SE3::Identity(), depth);
     const bool leaf = static_cast<int>(model_.bodies.size()) == index + 1;
     if (leaf && !(model_.bodies[index].inertia.mass > 0.0)) {
       fail("link '" + child.name + "' moves (joint '" + joint.name +
@@ -352,6 +360,13 @@ Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& source
 
 Model buildModelFromUrdfString(const std::string& xml, const std::string& source_name,
                                RootJoint root) {
+  std::size_t links = 0;  // an upper bound: "<link" in a comment counts too
+  for (auto at = xml.find("<link"); at != std::string::npos; at = xml.find("<link", at + 1)) {
+    if (++links > kMaxLinks) {
+      throw ModelError("URDF " + source_name + ": more than " + std::to_string(kMaxLinks) +
+                       " links");
+    }
+  }
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf) {
     throw ModelError("URDF " + source_name +

@@ -228,3 +228,24 @@ TEST(UrdfNumbers, LengthsAndMassesNoRobotHasAreErrors) {
   EXPECT_NE(error(robot(far_com)).find("link 'base': <origin> xyz -1e+200 m"), std::string::npos)
       << error(robot(far_com));
 }
+
+// A chain of n fixed links.
+std::string chain(int n) {
+  std::string body = "<link name='l0'>" + inertial(1.0, kBoxInertia) + "</link>";
+  for (int i = 1; i < n; ++i) {
+    // append, not "l" + …: GCC 12 warns falsely (-Wrestrict) on that operator+.
+    const std::string l = std::string("l").append(std::to_string(i));
+    const std::string parent = std::string("l").append(std::to_string(i - 1));
+    body += "<link name='" + l + "'/><joint name='j" + l + "' type='fixed'><parent link='" +
+            parent + "'/><child link='" + l + "'/></joint>";
+  }
+  return robot(body);
+}
+
+// Found with fuzz_urdf: the walk recursed once per link, and a chain of 20 000 fixed links
+// overflowed the stack (a segfault in a Release build too); urdfdom did the same at 200 000.
+TEST(UrdfNumbers, DeepAndHugeTreesAreErrors) {
+  EXPECT_FALSE(error(chain(20000)).empty());
+  EXPECT_NE(error(chain(5000)).find("the tree is deeper than 1000 links"), std::string::npos);
+  EXPECT_NE(error(chain(200000)).find("more than 10000 links"), std::string::npos);
+}
