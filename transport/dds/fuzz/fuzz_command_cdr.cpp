@@ -38,9 +38,13 @@ struct Payload {
   char* bytes() { return reinterpret_cast<char*>(words.data()); }
 };
 
+// Zeroed room behind each payload for Cyclone's overrun (below): without it, a byte-swapped
+// short payload corrupted this process's heap (ASan caught it only when freeing, later).
+constexpr std::size_t kSlackWords = 16;  // 128 bytes; an Imu overruns by 36 at most
+
 Payload copyOf(const void* data, std::size_t size) {
   Payload p;
-  p.words.resize(size / 8 + 1);
+  p.words.resize(size / 8 + 1 + kSlackWords);
   p.size = static_cast<std::uint32_t>(size);
   std::memcpy(p.bytes(), data, size);
   return p;
@@ -53,10 +57,10 @@ bool decode(Payload& p, bool bswap, std::uint32_t xcdr, const dds_topic_descript
   std::uint32_t offset = 0;
   if (!dds_stream_normalize_data(p.bytes(), &offset, p.size, bswap, xcdr, type.m_ops)) return false;
   // Cyclone 0.10.2 bounds-checks an 8-byte value of an XCDR2 payload as 4 bytes: it accepts a
-  // GaitCommand or an Imu up to 4 bytes short per double at its end (offset past size) and its
-  // read then runs past the buffer (found here; corpus/command_cdr/imu_xcdr2_short). The
-  // daemon cannot stop Cyclone from doing so; this target skips such payloads so that fuzzing
-  // goes on past it.
+  // GaitCommand or an Imu up to 4 bytes short per double at its end (offset past size); its read
+  // then runs past the buffer, and a big-endian payload's byte swap writes past it (found here;
+  // corpus/command_cdr/imu_xcdr2_short, imu_be_xcdr2_short). The daemon cannot stop Cyclone
+  // from doing so; this target skips such payloads so that fuzzing goes on past it.
   if (offset > p.size) return false;
   dds_istream_t is;
   dds_istream_init(&is, p.size, p.bytes(), xcdr);
