@@ -12,8 +12,9 @@
 #include <sstream>
 
 #include "quadmpc/can/bus_load.hpp"
-#include "quadmpc/daemon/mpc_planner.hpp"
+#include "quadmpc/daemon/policy.hpp"
 #include "quadmpc/daemon/robot_scale.hpp"
+#include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 
 namespace quadmpc::daemon {
@@ -23,6 +24,16 @@ std::string joinLines(const std::vector<std::string>& lines) {
   std::string out;
   for (const auto& l : lines) out += l + "\n";
   return out;
+}
+
+// A map key as text. YAML allows any node as a key (`? [a, b]: 1`, `? {a: 1}: 2`), where
+// as<std::string>() throws; a config's keys are names, so such a key gets its YAML text, which
+// matches no name and is reported as unknown.
+std::string keyName(const YAML::Node& key) {
+  if (key.IsScalar()) return key.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << key;
+  return out.c_str();
 }
 
 // Reads one YAML map section, recording "FILE: KEY: REASON" for every bad or unknown key.
@@ -95,7 +106,7 @@ class Section {
   void rejectUnknown() const {
     if (!present()) return;
     for (const auto& kv : node_) {
-      const auto name = kv.first.as<std::string>();
+      const auto name = keyName(kv.first);
       if (!seen_.count(name)) error(key(name), "unknown key");
     }
   }
@@ -117,7 +128,7 @@ void jointNumbers(const YAML::Node& node, const std::string& key, const std::str
     return;
   }
   for (const auto& kv : node) {
-    const auto name = kv.first.as<std::string>();
+    const auto name = keyName(kv.first);
     try {
       const double v = kv.second.as<double>();
       if (!std::isfinite(v)) {
@@ -151,7 +162,13 @@ void parseRobot(const YAML::Node& root, const std::string& file, const std::stri
     if (!feet.IsSequence() || feet.size() != kNumFeet) {
       s.error("robot.feet", "must list 4 foot links (FL, FR, RL, RR)");
     } else {
-      for (int f = 0; f < kNumFeet; ++f) c.robot.feet[f] = feet[f].as<std::string>();
+      for (int f = 0; f < kNumFeet; ++f) {
+        if (feet[f].IsScalar()) {
+          c.robot.feet[f] = feet[f].Scalar();
+        } else {
+          s.error("robot.feet", fmt::format("entry {} must be a link name", f + 1));
+        }
+      }
     }
   }
   s.number("armature", c.robot.armature, 0.0, 10.0);
@@ -270,7 +287,7 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
         s.error("safety.joint_limits", "must map joint names to [lower, upper]");
       } else {
         for (const auto& kv : limits) {
-          const auto name = kv.first.as<std::string>();
+          const auto name = keyName(kv.first);
           const auto key = "safety.joint_limits." + name;
           if (!kv.second.IsSequence() || kv.second.size() != 2) {
             s.error(key, "must be [lower, upper]");
@@ -679,17 +696,22 @@ const char* toString(SolverMethod method) {
 DaemonConfig loadDaemonConfig(const std::string& path,
                               const std::vector<std::string>& bus_overrides,
                               const std::vector<std::string>& settings) {
-  std::vector<std::string> errors;
-  DaemonConfig c;
-  c.path = path;
   std::ifstream in(path);
   if (!in) throw DaemonConfigError({fmt::format("{}: cannot read the file", path)});
   std::stringstream text;
   text << in.rdbuf();
+  return parseDaemonConfig(text.str(), path, bus_overrides, settings);
+}
 
+DaemonConfig parseDaemonConfig(std::string text, const std::string& path,
+                               const std::vector<std::string>& bus_overrides,
+                               const std::vector<std::string>& settings) {
+  std::vector<std::string> errors;
+  DaemonConfig c;
+  c.path = path;
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw DaemonConfigError({fmt::format("{}: not valid YAML: {}", path, e.what())});
   }
@@ -699,20 +721,20 @@ DaemonConfig loadDaemonConfig(const std::string& path,
     if (!errors.empty()) throw DaemonConfigError(std::move(errors));
     YAML::Emitter out;
     out << root;
-    text.str(out.c_str());
+    text = out.c_str();
   }
 
   static const std::set<std::string> sections = {
       "buses",    "motors", "robot",     "simulator", "control",   "imu",    "safety",
       "commands", "gaits",  "estimator", "threads",   "telemetry", "solver", "security"};
   for (const auto& kv : root) {
-    const auto name = kv.first.as<std::string>();
+    const auto name = keyName(kv.first);
     if (!sections.count(name)) errors.push_back(fmt::format("{}: {}: unknown section", path, name));
   }
 
   bool have_motors = false;
   try {
-    c.motors = can::parse_motor_table(text.str(), path);
+    c.motors = can::parse_motor_table(text, path);
     have_motors = true;
   } catch (const can::MotorConfigError& e) {
     errors.push_back(e.what());
@@ -832,6 +854,19 @@ EstimatorSettings estimatorSettingsFor(const EstimatorSettings& given, double le
   derive(e.foot_velocity_noise, 0.12);
   derive(e.foot_height_noise, 0.012);
   return e;
+}
+
+Eigen::VectorXd standingState(const DaemonConfig& config, const dynamics::Model& model) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(model.nq + model.nv);
+  x.head(model.nq) = dynamics::neutral(model);
+  x[2] = config.robot.standing_height;
+  for (int j = 0; j < model.nj(); ++j) {
+    const auto it = config.robot.standing_joints.find(model.joint_names[j]);
+    if (it == config.robot.standing_joints.end())
+      throw std::invalid_argument("no standing angle for joint " + model.joint_names[j]);
+    x[7 + j] = it->second;
+  }
+  return x;
 }
 
 dynamics::Model buildRobotModel(const DaemonConfig& config) {

@@ -15,6 +15,16 @@ namespace quadmpc::dynamics {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Beyond these a number is a typo (no robot is a kilometre long or a thousand tonnes heavy),
+// and the algorithms' sums of products of such numbers overflow to infinity: a joint 1e308 m
+// out, or a 1e308 kg link, gave a non-finite mass matrix (found with fuzz_urdf).
+constexpr double kMaxLength = 1e3;   // m, of an <origin>
+constexpr double kMaxMass = 1e6;     // kg
+constexpr double kMaxInertia = 1e6;  // kg m², of an <inertia> entry
+constexpr int kMaxDepth = 1000;      // links from the root to a leaf
+// urdfdom recurses once per link of a chain too: 200 000 links overflowed the stack inside it
+// (found with fuzz_urdf). Counted in the text, before it parses.
+constexpr std::size_t kMaxLinks = 10000;
 // Below this a link's mass is a placeholder (KDL-era descriptions give frame-only links 1e-6 kg
 // so that tools which refused massless links would load them).
 constexpr double kPlaceholderMass = 1e-4;
@@ -47,6 +57,15 @@ class TreeBuilder {
     throw ModelError("URDF " + source_ + ": " + what);
   }
 
+  void checkOrigin(const urdf::Pose& origin, const std::string& element) const {
+    for (const double x : {origin.position.x, origin.position.y, origin.position.z}) {
+      if (!(std::abs(x) <= kMaxLength)) {
+        fail(element + ": <origin> xyz " + number(x) + " m is beyond +-" + number(kMaxLength) +
+             " m");
+      }
+    }
+  }
+
   // The link's own inertia in its frame; zero mass when it has no <inertial> or a zero mass
   // (sensor and camera frames, "shoulder" frames). Only what no merge can make right fails
   // here; whether the inertia is physical is judged on the composite body (validateBodies).
@@ -58,6 +77,11 @@ class TreeBuilder {
     Ilocal << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     if (!std::isfinite(in.mass) || !Ilocal.allFinite()) {
       fail("link '" + link.name + "': <inertial> has a value that is not a finite number");
+    }
+    checkOrigin(in.origin, "link '" + link.name + "'");
+    if (!(in.mass <= kMaxMass) || !(Ilocal.cwiseAbs().maxCoeff() <= kMaxInertia)) {
+      fail("link '" + link.name + "': <inertial> has a mass above " + number(kMaxMass) +
+           " kg or an inertia above " + number(kMaxInertia) + " kg m^2");
     }
     if (in.mass < 0.0) {
       fail("link '" + link.name + "': <mass> is negative (" + number(in.mass) +
@@ -92,13 +116,18 @@ class TreeBuilder {
     model_.bodies.push_back(b);
     merged_links_.push_back({link.name});
     addFrame(link.name, FrameType::Body, 0, SE3::Identity());
-    walkChildren(link, 0, SE3::Identity());
+    walkChildren(link, 0, SE3::Identity(), 1);
   }
 
-  // Children of `link`, which rides on body `body` at placement `bMlink`.
-  void walkChildren(const urdf::Link& link, int body, const SE3& bMlink) {
+  // Children of `link`, which rides on body `body` at placement `bMlink`, `depth` links below
+  // the root.
+  void walkChildren(const urdf::Link& link, int body, const SE3& bMlink, int depth) {
+    // The walk recurses once per link: a chain of 20 000 links overflowed the stack (found with
+    // fuzz_urdf). No robot is anywhere near this deep.
+    if (depth > kMaxDepth) fail("the tree is deeper than " + std::to_string(kMaxDepth) + " links");
     for (const auto& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = findLink(joint->child_link_name);
+      checkOrigin(joint->parent_to_joint_origin_transform, "joint '" + joint->name + "'");
       const SE3 bMjoint = bMlink * toSE3(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
         case urdf::Joint::FIXED: {
@@ -109,13 +138,13 @@ class TreeBuilder {
             model_.bodies[body].inertia = model_.bodies[body].inertia + own.transformed(bMjoint);
           }
           merged_links_[body].push_back(child->name);
-          walkChildren(*child, body, bMjoint);
+          walkChildren(*child, body, bMjoint, depth + 1);
           break;
         }
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::PRISMATIC:
-          addMovingBody(*joint, *child, body, bMjoint);
+          addMovingBody(*joint, *child, body, bMjoint, depth + 1);
           break;
         case urdf::Joint::FLOATING:
         case urdf::Joint::PLANAR:
@@ -128,7 +157,7 @@ class TreeBuilder {
   }
 
   void addMovingBody(const urdf::Joint& joint, const urdf::Link& child, int parent,
-                     const SE3& placement) {
+                     const SE3& placement, int depth) {
     Body b;
     b.name = child.name;
     b.joint_name = joint.name;
@@ -136,8 +165,10 @@ class TreeBuilder {
     b.joint_type =
         joint.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
     Vector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (!(axis.norm() > 1e-9)) fail("joint '" + joint.name + "': <axis> has zero length");
-    b.axis = axis.normalized();
+    // stableNorm: the plain norm of (1e200, 1e200, 0) overflows, and normalized() then gave a
+    // zero axis (found with fuzz_urdf).
+    if (!(axis.stableNorm() > 1e-9)) fail("joint '" + joint.name + "': <axis> has zero length");
+    b.axis = axis.stableNormalized();
     b.placement = placement;
     b.nq = 1;
     b.nv = 1;
@@ -160,7 +191,7 @@ class TreeBuilder {
 
     addFrame(joint.name, FrameType::Joint, index, SE3::Identity());
     addFrame(child.name, FrameType::Body, index, SE3::Identity());
-    walkChildren(child, index, SE3::Identity());
+    walkChildren(child, index, SE3::Identity(), depth);
     const bool leaf = static_cast<int>(model_.bodies.size()) == index + 1;
     if (leaf && !(model_.bodies[index].inertia.mass > 0.0)) {
       fail("link '" + child.name + "' moves (joint '" + joint.name +
@@ -329,6 +360,13 @@ Model build(const urdf::ModelInterfaceSharedPtr& urdf, const std::string& source
 
 Model buildModelFromUrdfString(const std::string& xml, const std::string& source_name,
                                RootJoint root) {
+  std::size_t links = 0;  // an upper bound: "<link" in a comment counts too
+  for (auto at = xml.find("<link"); at != std::string::npos; at = xml.find("<link", at + 1)) {
+    if (++links > kMaxLinks) {
+      throw ModelError("URDF " + source_name + ": more than " + std::to_string(kMaxLinks) +
+                       " links");
+    }
+  }
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf) {
     throw ModelError("URDF " + source_name +

@@ -197,3 +197,55 @@ TEST(UrdfInertiaValidation, ANegativeMassFailsNamingTheLink) {
 }
 
 }  // namespace
+
+// Found with fuzz_urdf: an axis whose plain norm overflows loaded as a zero axis, and numbers no
+// robot has (a joint 1e308 m out, a 1e308 kg link) gave a non-finite mass matrix.
+TEST(UrdfNumbers, AHugeAxisIsNormalizedWithoutOverflow) {
+  const qd::Model m = qd::buildModelFromUrdfString(
+      robot("<link name='base'>" + inertial(2.0, kBoxInertia) + "</link><link name='shank'>" +
+            inertial(0.3, kSmallInertia) + "</link>" +
+            revolute("knee", "base", "shank", "1e200 1e200 0")),
+      "test.urdf");
+  EXPECT_NEAR(m.bodies[1].axis.x(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(m.bodies[1].axis.y(), std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(m.bodies[1].axis.z(), 0.0);
+}
+
+TEST(UrdfNumbers, LengthsAndMassesNoRobotHasAreErrors) {
+  const std::string base = "<link name='base'>" + inertial(2.0, kBoxInertia) + "</link>";
+  const std::string joint_far =
+      "<joint name='far' type='fixed'><parent link='base'/><child link='tip'/>"
+      "<origin xyz='1e308 0 0'/></joint><link name='tip'/>";
+  EXPECT_NE(error(robot(base + joint_far)).find("joint 'far': <origin> xyz 1e+308 m is beyond"),
+            std::string::npos)
+      << error(robot(base + joint_far));
+  const std::string heavy = "<link name='base'><inertial><mass value='1e308'/><inertia " +
+                            std::string(kBoxInertia) + "/></inertial></link>";
+  EXPECT_NE(error(robot(heavy)).find("link 'base': <inertial> has a mass above"), std::string::npos)
+      << error(robot(heavy));
+  const std::string far_com =
+      "<link name='base'>" + inertial(2.0, kBoxInertia, "<origin xyz='0 0 -1e200'/>") + "</link>";
+  EXPECT_NE(error(robot(far_com)).find("link 'base': <origin> xyz -1e+200 m"), std::string::npos)
+      << error(robot(far_com));
+}
+
+// A chain of n fixed links.
+std::string chain(int n) {
+  std::string body = "<link name='l0'>" + inertial(1.0, kBoxInertia) + "</link>";
+  for (int i = 1; i < n; ++i) {
+    // append, not "l" + …: GCC 12 warns falsely (-Wrestrict) on that operator+.
+    const std::string l = std::string("l").append(std::to_string(i));
+    const std::string parent = std::string("l").append(std::to_string(i - 1));
+    body += "<link name='" + l + "'/><joint name='j" + l + "' type='fixed'><parent link='" +
+            parent + "'/><child link='" + l + "'/></joint>";
+  }
+  return robot(body);
+}
+
+// Found with fuzz_urdf: the walk recursed once per link, and a chain of 20 000 fixed links
+// overflowed the stack (a segfault in a Release build too); urdfdom did the same at 200 000.
+TEST(UrdfNumbers, DeepAndHugeTreesAreErrors) {
+  EXPECT_FALSE(error(chain(20000)).empty());
+  EXPECT_NE(error(chain(5000)).find("the tree is deeper than 1000 links"), std::string::npos);
+  EXPECT_NE(error(chain(200000)).find("more than 10000 links"), std::string::npos);
+}
