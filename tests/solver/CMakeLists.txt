@@ -40,3 +40,5 @@ quadmpc_add_gtest(solver_proxddp_robustness_test SOURCES proxddp_robustness_test
   LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_constraint_activation_test SOURCES constraint_activation_test.cpp
   LIBS quadmpc::solver)
+# The Ipopt cross-check (skipped without Ipopt).
+add_subdirectory(ipopt)
