@@ -19,3 +19,5 @@ quadmpc_target_defaults(quadmpc_ipopt_crosscheck)
 
 quadmpc_add_gtest(solver_ipopt_lq_test SOURCES ipopt_lq_test.cpp
   LIBS quadmpc_ipopt_crosscheck)
+quadmpc_add_gtest(solver_ipopt_nonlinear_test SOURCES ipopt_nonlinear_test.cpp
+  LIBS quadmpc_ipopt_crosscheck)
