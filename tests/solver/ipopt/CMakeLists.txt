@@ -21,3 +21,5 @@ quadmpc_add_gtest(solver_ipopt_lq_test SOURCES ipopt_lq_test.cpp
   LIBS quadmpc_ipopt_crosscheck)
 quadmpc_add_gtest(solver_ipopt_nonlinear_test SOURCES ipopt_nonlinear_test.cpp
   LIBS quadmpc_ipopt_crosscheck)
+quadmpc_add_gtest(solver_ipopt_trot_test SOURCES ipopt_trot_test.cpp
+  LIBS quadmpc_ipopt_crosscheck)

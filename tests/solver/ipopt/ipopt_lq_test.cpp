@@ -28,7 +28,7 @@ void expectAgreement(const ConstrainedLQ& p, const char* what) {
   std::vector<Eigen::VectorXd> xs, us;
   restGuess(*p.problem, xs, us);
   Ipopt::SmartPtr<ShootingNlp> nlp =
-      new ShootingNlp(p.problem, xs, us, ShootingNlp::Hessian::kExactLq);
+      new ShootingNlp(p.problem, xs, us, ShootingNlp::Hessian::kCost);
   const IpoptOutcome ipopt = solveWithIpopt(nlp);
   ASSERT_TRUE(ipopt.solved) << what << ": Ipopt status " << ipopt.status;
   const Agreement a = compare(p.problem->state(), solutionOf(*nlp), reference);

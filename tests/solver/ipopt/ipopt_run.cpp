@@ -23,7 +23,7 @@ IpoptOutcome solveWithIpopt(const Ipopt::SmartPtr<ShootingNlp>& nlp,
   o.SetStringValue("nlp_scaling_method", "none");
   o.SetStringValue("mu_strategy", "adaptive");
   o.SetStringValue("sb", "yes");  // no banner
-  if (nlp->hessian() == ShootingNlp::Hessian::kExactLq) {
+  if (nlp->hessian() == ShootingNlp::Hessian::kCost) {
     o.SetStringValue("hessian_approximation", "exact");
   } else {
     o.SetStringValue("hessian_approximation", "limited-memory");

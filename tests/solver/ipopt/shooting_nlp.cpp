@@ -31,9 +31,6 @@ ShootingNlp::ShootingNlp(std::shared_ptr<ShootingProblem> problem, std::vector<E
   if (static_cast<int>(reference_.size()) != T_ + 1 || static_cast<int>(us_.size()) != T_) {
     throw std::invalid_argument("ShootingNlp: the guess must have T + 1 states and T controls");
   }
-  if (hessian_ == Hessian::kExactLq && problem_->nx() != ndx_) {
-    throw std::invalid_argument("ShootingNlp: the exact LQ Hessian needs a Euclidean state");
-  }
   for (int k = 0; k <= T_; ++k) {
     for (ConstraintData* c : data(k).constraints) {
       in_cost_.emplace_back(c, c->in_cost);
@@ -208,7 +205,7 @@ bool ShootingNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& n
   nnz_jac_g = 0;
   for (const Block& b : blocks_) nnz_jac_g += b.rows * b.cols;
   nnz_h_lag = 0;
-  if (hessian_ == Hessian::kExactLq) {
+  if (hessian_ == Hessian::kCost) {
     for (const Knot& kn : knots_) {
       const int nk = ndx_ + kn.nu;
       nnz_h_lag += nk * (nk + 1) / 2;
@@ -326,34 +323,36 @@ bool ShootingNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::
   return Eigen::Map<const Eigen::VectorXd>(values, e).allFinite();
 }
 
-// LQ only: the knots' cost Hessians, the lower triangle of each knot's [δx_k, u_k] block (the
-// dynamics, the initial-state row and the constraints are linear and add nothing).
+// The knots' cost Hessians in the increments (Jdxᵀ·Lxx·Jdx, Jdxᵀ·Lxu, Luu), the lower triangle of
+// each knot's [δx_k, u_k] block; nothing from the dynamics, the initial-state row or the
+// constraints (exact for LQ problems, where they are linear).
 bool ShootingNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
                          Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index* iRow,
                          Ipopt::Index* jCol, Ipopt::Number* values) {
-  if (hessian_ != Hessian::kExactLq) return false;
+  if (hessian_ != Hessian::kCost) return false;
   if (values != nullptr) evaluate(x, true);
   Ipopt::Index e = 0;
+  Eigen::MatrixXd H;
   for (int k = 0; k <= T_; ++k) {
     const Knot& kn = knots_[static_cast<std::size_t>(k)];
-    const ActionDataAbstract& d = data(k);
     const int nk = ndx_ + kn.nu;
+    if (values != nullptr) {
+      const ActionDataAbstract& d = data(k);
+      H.resize(nk, nk);
+      H.topLeftCorner(ndx_, ndx_) = kn.Jdx.transpose() * d.Lxx * kn.Jdx;
+      if (kn.nu > 0) {
+        H.bottomLeftCorner(kn.nu, ndx_) = (kn.Jdx.transpose() * d.Lxu).transpose();
+        H.bottomRightCorner(kn.nu, kn.nu) = d.Luu;
+      }
+    }
     for (int i = 0; i < nk; ++i) {
       for (int j = 0; j <= i; ++j, ++e) {
         if (values == nullptr) {
           iRow[e] = kn.x + i;  // δx_k and u_k are adjacent
           jCol[e] = kn.x + j;
-          continue;
-        }
-        double h;
-        if (i < ndx_) {
-          h = d.Lxx(i, j);
-        } else if (j < ndx_) {
-          h = d.Lxu(j, i - ndx_);
         } else {
-          h = d.Luu(i - ndx_, j - ndx_);
+          values[e] = obj_factor * H(i, j);
         }
-        values[e] = obj_factor * h;
       }
     }
   }

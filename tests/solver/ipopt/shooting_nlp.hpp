@@ -11,9 +11,11 @@
 // States may live on a manifold: each is a tangent increment around a reference,
 // x_k = x̄_k ⊕ δx_k, so the variables are z = [δx_0, u_0, δx_1, u_1, …, δx_T] (knot by knot, a
 // banded KKT matrix). Derivatives are the models' analytic calcDiff on the tangent space,
-// chained through Jintegrate and Jdiff. Second derivatives exist only for LQ problems (Euclidean
-// states, linear dynamics and constraints, quadratic costs: the knots' Lxx, Luu, Lxu are then the
-// exact Hessian); otherwise Ipopt runs its limited-memory quasi-Newton Hessian.
+// chained through Jintegrate and Jdiff. No model has second derivatives of its dynamics or
+// residuals, so the Hessian of the Lagrangian is either the knots' cost Hessians (Lxx, Lxu, Luu:
+// exact for LQ problems, whose dynamics and constraints are linear; for others the Gauss-Newton
+// approximation that FDDP and ProxDDP use too) or Ipopt's limited-memory quasi-Newton one. Either
+// way the converged point meets Ipopt's KKT tolerances, which use only first derivatives.
 #include <IpTNLP.hpp>
 #include <memory>
 #include <utility>
@@ -26,7 +28,7 @@ namespace quadmpc::solver::test {
 
 class ShootingNlp final : public Ipopt::TNLP {
  public:
-  enum class Hessian { kExactLq, kLimitedMemory };
+  enum class Hessian { kCost, kLimitedMemory };
 
   // The guess is also the first reference (δx = 0). Sets every constraint's in_cost = false
   // (restored on destruction); constraint terms inactive in the cost sums become free rows.
