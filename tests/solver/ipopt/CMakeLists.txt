@@ -23,3 +23,12 @@ quadmpc_add_gtest(solver_ipopt_nonlinear_test SOURCES ipopt_nonlinear_test.cpp
   LIBS quadmpc_ipopt_crosscheck)
 quadmpc_add_gtest(solver_ipopt_trot_test SOURCES ipopt_trot_test.cpp
   LIBS quadmpc_ipopt_crosscheck)
+# Not a test: `quadmpc_ipopt_bench [--repeats N]` prints the two solvers' times as JSON.
+# Without the test support's counting operator new (Ipopt allocates much); the robot's URDF is
+# found through QUADMPC_SOURCE_DIR, which defaults to this tree.
+add_executable(quadmpc_ipopt_bench ipopt_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
+target_include_directories(quadmpc_ipopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(quadmpc_ipopt_bench PRIVATE
+  QUADMPC_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(quadmpc_ipopt_bench PRIVATE quadmpc_ipopt_crosscheck)
+quadmpc_target_defaults(quadmpc_ipopt_bench)

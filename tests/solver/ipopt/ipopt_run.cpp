@@ -2,6 +2,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <cstdlib>
 
 namespace quadmpc::solver::test {
 
@@ -16,7 +17,9 @@ IpoptOutcome solveWithIpopt(const Ipopt::SmartPtr<ShootingNlp>& nlp,
   // Only the real convergence test: no "acceptable" early exit.
   o.SetIntegerValue("acceptable_iter", 0);
   o.SetIntegerValue("max_iter", settings.max_iter);
-  o.SetIntegerValue("print_level", settings.print_level);
+  // QUADMPC_IPOPT_PRINT_LEVEL overrides the settings' (Ipopt's iteration log, for a failing case).
+  const char* level = std::getenv("QUADMPC_IPOPT_PRINT_LEVEL");
+  o.SetIntegerValue("print_level", level != nullptr ? std::atoi(level) : settings.print_level);
   // Bounds exactly as given (Ipopt relaxes them by 1e-8 by default) and tolerances on the
   // unscaled problem, which is what ProxDDP's numbers are compared with.
   o.SetNumericValue("bound_relax_factor", 0.0);
