@@ -32,3 +32,5 @@ target_compile_definitions(quadmpc_ipopt_bench PRIVATE
   QUADMPC_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(quadmpc_ipopt_bench PRIVATE quadmpc_ipopt_crosscheck)
 quadmpc_target_defaults(quadmpc_ipopt_bench)
+quadmpc_add_gtest(solver_ipopt_shooting_nlp_test SOURCES shooting_nlp_test.cpp
+  LIBS quadmpc_ipopt_crosscheck)
