@@ -1,6 +1,7 @@
-// SolverProxDDP against Ipopt on the q12 robot's trot (trot_problem.hpp): the free-flyer state
-// is a manifold (quaternion), so Ipopt works on tangent increments around a reference that is
-// re-centred once on its first solution. Costs, states, controls and contact forces must agree.
+// SolverProxDDP against Ipopt on the q12 robot's constrained trot (trot_problem.hpp): the
+// free-flyer state is a manifold (quaternion), so Ipopt works on tangent increments around a
+// reference that is re-centred once on its first solution. Costs, states, controls and contact
+// forces must agree.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -55,11 +56,21 @@ TEST(IpoptCrossCheckTrot, Q12TrotAgrees) {
         std::max(force_error, (forces[k] - reference_forces[k]).lpNorm<Eigen::Infinity>() /
                                   std::max(1.0, reference_forces[k].lpNorm<Eigen::Infinity>()));
   }
+  // The constraints must bind somewhere for the check to mean anything (here: friction-cone
+  // facets of the stance feet and torque limits).
+  int active = 0, rows = 0;
+  for (const Eigen::VectorXd& y : reference.multipliers) {
+    rows += static_cast<int>(y.size());
+    active += static_cast<int>((y.array().abs() > 1e-6).count());
+  }
   std::printf(
-      "trot: ProxDDP %d iterations, Ipopt %d (%d runs); cost %.3g, xs %.3g, us %.3g, forces "
-      "%.3g, y %.3g\n",
-      prox.iterations(), ipopt.iterations, ipopt.runs, a.cost, a.xs, a.us, force_error,
-      a.multipliers);
+      "trot: ProxDDP %d iterations, Ipopt %d (%d runs); %d of %d constraint rows active; cost "
+      "%.3g, xs %.3g, us %.3g, forces %.3g, y %.3g\n",
+      prox.iterations(), ipopt.iterations, ipopt.runs, active, rows, a.cost, a.xs, a.us,
+      force_error, a.multipliers);
+  EXPECT_GT(active, 0);
+  EXPECT_LT(prox.primalInfeasibility(), 1e-9);
+  EXPECT_LT(a.multipliers, 1e-4);
   EXPECT_LT(a.cost, 1e-6);
   EXPECT_LT(a.xs, 1e-4);
   EXPECT_LT(a.us, 1e-4);
