@@ -1,8 +1,9 @@
 // quadmpc_ipopt_bench: times SolverProxDDP and Ipopt to a converged solution of the cross-check's
 // problems (the constrained LQs, the constrained cart, the q12 trot), alternating the two solvers
 // over --repeats runs each from the same guess, and prints JSON: per problem and solver the
-// median and minimum wall time, iterations and whether it converged. Not a test: the numbers
-// depend on the machine and its load.
+// median and minimum wall time, iterations and whether it converged, and how far apart the two
+// solutions are (relative, as in the tests). Not a test: the numbers depend on the machine and
+// its load.
 //   quadmpc_ipopt_bench [--repeats N]
 #include <algorithm>
 #include <chrono>
@@ -34,6 +35,7 @@ struct Runs {
   std::vector<double> ms;
   int iterations = 0;
   bool converged = true;
+  Solution last;  // of the last run
 };
 
 double milliseconds(std::chrono::steady_clock::duration d) {
@@ -49,6 +51,7 @@ void timeProx(const Case& c, SolverProxDDP& prox, Runs& runs) {
   runs.ms.push_back(milliseconds(std::chrono::steady_clock::now() - start));
   runs.iterations = prox.iterations();
   runs.converged = runs.converged && ok;
+  runs.last = solutionOf(prox);
 }
 
 void timeIpopt(const Case& c, Runs& runs) {
@@ -56,12 +59,15 @@ void timeIpopt(const Case& c, Runs& runs) {
   if (xs.empty()) restGuess(*c.problem, xs, us);
   IpoptSettings settings;
   settings.max_iter = 5000;
+  // The first run is converged already; the tests' re-centred second run only confirms it.
+  settings.recentres = 0;
   const auto start = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<ShootingNlp> nlp = new ShootingNlp(c.problem, xs, us, c.hessian);
   const IpoptOutcome out = solveWithIpopt(nlp, settings);
   runs.ms.push_back(milliseconds(std::chrono::steady_clock::now() - start));
   runs.iterations = out.iterations;
   runs.converged = runs.converged && out.solved;
+  runs.last = solutionOf(*nlp);
 }
 
 void print(const char* solver, Runs runs, bool last) {
@@ -127,7 +133,12 @@ int main(int argc, char** argv) {
     }
     std::printf("  \"%s\": {\n", c.name.c_str());
     print("proxddp", prox_runs, false);
-    print("ipopt", ipopt_runs, true);
+    print("ipopt", ipopt_runs, false);
+    const Agreement a = compare(c.problem->state(), ipopt_runs.last, prox_runs.last);
+    std::printf(
+        "    \"difference\": {\"cost\": %.2e, \"xs\": %.2e, \"us\": %.2e, "
+        "\"multipliers\": %.2e}\n",
+        a.cost, a.xs, a.us, a.multipliers);
     std::printf("  }%s\n", i + 1 < all.size() ? "," : "");
   }
   std::printf("  }\n}\n");

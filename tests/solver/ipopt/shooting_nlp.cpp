@@ -80,7 +80,12 @@ void ShootingNlp::layOut() {
       col += kn.nu;
     }
     kn.rows = row;
-    for (const ConstraintData* c : data(k).constraints) kn.nrows += c->set->nr();
+    // Inactive terms get no rows (their multipliers read as zero).
+    const auto& constraints = data(k).constraints;
+    for (std::size_t c = 0; c < constraints.size(); ++c) {
+      if (kn.active[c]) kn.nrows += constraints[c]->set->nr();
+      kn.stacked += constraints[c]->set->nr();
+    }
     row += kn.nrows;
     if (k < T_) {
       kn.defect = row;
@@ -158,11 +163,10 @@ Eigen::MatrixXd ShootingNlp::blockValue(const Block& b) const {
       Eigen::MatrixXd out = Eigen::MatrixXd::Zero(b.rows, b.cols);
       int row = 0;
       for (std::size_t i = 0; i < d.constraints.size(); ++i) {
+        if (!kn.active[i]) continue;
         const ResidualData& r = *d.constraints[i]->residual;
-        if (kn.active[i]) {
-          out.middleRows(row, r.r.size()) =
-              b.part == Part::kRowsX ? Eigen::MatrixXd(r.Rx * kn.Jdx) : Eigen::MatrixXd(r.Ru);
-        }
+        out.middleRows(row, r.r.size()) =
+            b.part == Part::kRowsX ? Eigen::MatrixXd(r.Rx * kn.Jdx) : Eigen::MatrixXd(r.Ru);
         row += static_cast<int>(r.r.size());
       }
       return out;
@@ -186,8 +190,19 @@ void ShootingNlp::recentre() {
 
 Eigen::VectorXd ShootingNlp::multipliers(int k) const {
   const Knot& kn = knots_.at(static_cast<std::size_t>(k));
-  if (lambda_.size() != m_) return Eigen::VectorXd::Zero(kn.nrows);
-  return lambda_.segment(kn.rows, kn.nrows);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(kn.stacked);
+  if (lambda_.size() != m_) return y;
+  int from = kn.rows, to = 0;
+  const auto& constraints = data(k).constraints;
+  for (std::size_t c = 0; c < constraints.size(); ++c) {
+    const int n = constraints[c]->set->nr();
+    if (kn.active[c]) {
+      y.segment(to, n) = lambda_.segment(from, n);
+      from += n;
+    }
+    to += n;
+  }
+  return y;
 }
 
 double ShootingNlp::largestIncrement() const {
@@ -226,12 +241,10 @@ bool ShootingNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Num
     int row = kn.rows;
     const auto& constraints = data(k).constraints;
     for (std::size_t c = 0; c < constraints.size(); ++c) {
+      if (!kn.active[c]) continue;
       const ConstraintSet& set = *constraints[c]->set;
       for (int i = 0; i < set.nr(); ++i, ++row) {
-        if (!kn.active[c]) {
-          g_l[row] = -kInfinity;
-          g_u[row] = kInfinity;
-        } else if (set.kind() == ConstraintSet::Kind::kNegativeOrthant) {
+        if (set.kind() == ConstraintSet::Kind::kNegativeOrthant) {
           g_l[row] = -kInfinity;
         } else if (set.kind() == ConstraintSet::Kind::kBox) {
           g_l[row] = bound(set.lower()[i]);
@@ -287,8 +300,9 @@ bool ShootingNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Inde
     const ActionDataAbstract& d = data(k);
     int row = kn.rows;
     for (std::size_t c = 0; c < d.constraints.size(); ++c) {
+      if (!kn.active[c]) continue;
       const Eigen::VectorXd& r = d.constraints[c]->residual->r;
-      out.segment(row, r.size()) = kn.active[c] ? r : Eigen::VectorXd::Zero(r.size());
+      out.segment(row, r.size()) = r;
       row += static_cast<int>(r.size());
     }
     if (k < T_) {

@@ -31,7 +31,7 @@ class ShootingNlp final : public Ipopt::TNLP {
   enum class Hessian { kCost, kLimitedMemory };
 
   // The guess is also the first reference (δx = 0). Sets every constraint's in_cost = false
-  // (restored on destruction); constraint terms inactive in the cost sums become free rows.
+  // (restored on destruction); constraint terms inactive in the cost sums get no rows.
   ShootingNlp(std::shared_ptr<ShootingProblem> problem, std::vector<Eigen::VectorXd> xs,
               std::vector<Eigen::VectorXd> us, Hessian hessian);
   ~ShootingNlp() override;
@@ -93,7 +93,8 @@ class ShootingNlp final : public Ipopt::TNLP {
     int x = 0, u = 0;          // offsets of δx_k and u_k in z
     int nu = 0;                // 0 at the terminal knot
     int defect = -1;           // first row of f(x_k, u_k) ⊖ x_{k+1} (-1: terminal)
-    int rows = 0, nrows = 0;   // first constraint row and their count
+    int rows = 0, nrows = 0;   // first row of the active constraints and their count
+    int stacked = 0;           // rows of all the knot's constraints, active or not
     std::vector<bool> active;  // per constraint of the knot's data
     Eigen::MatrixXd Jdx;       // ∂(x̄_k ⊕ δx_k)/∂δx_k at the current point
     Eigen::MatrixXd J0, J1;    // of diff(x_{k+1}, f(x_k, u_k)) by x_{k+1} and by f
