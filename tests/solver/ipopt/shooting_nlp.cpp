@@ -1,6 +1,7 @@
 #include "shooting_nlp.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 

@@ -28,6 +28,8 @@ namespace quadmpc::solver::test {
 
 class ShootingNlp final : public Ipopt::TNLP {
  public:
+  // kCost: the knots' cost Hessians (exact for LQ, Gauss-Newton otherwise); kLimitedMemory:
+  // Ipopt's L-BFGS.
   enum class Hessian { kCost, kLimitedMemory };
 
   // The guess is also the first reference (δx = 0). Sets every constraint's in_cost = false
