@@ -42,3 +42,5 @@ quadmpc_add_gtest(solver_constraint_activation_test SOURCES constraint_activatio
   LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_proxddp_locomotion_test SOURCES proxddp_locomotion_test.cpp
   LIBS quadmpc::solver)
+# The Ipopt cross-check (skipped without Ipopt).
+add_subdirectory(ipopt)
