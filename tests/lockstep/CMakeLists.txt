@@ -21,3 +21,8 @@ if(TARGET quadmpc_lockstep)
   quadmpc_add_gtest(lockstep_faults_test SOURCES faults_test.cpp
     LIBS quadmpc_lockstep LABELS "faults;integration" TIMEOUT 300)
 endif()
+# ProxDDP as the MPC beside Box-FDDP on a slippery floor (issue 16).
+if(TARGET quadmpc_lockstep)
+  quadmpc_add_gtest(lockstep_proxddp_test SOURCES proxddp_test.cpp
+    LIBS quadmpc_lockstep LABELS integration TIMEOUT 600)
+endif()
