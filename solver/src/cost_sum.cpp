@@ -96,9 +96,11 @@ void CostSum::calc(CostSumData& data, ConstVectorRef x, ConstVectorRef u) const 
         a.a = 0.0;
         a.Ar.setZero();
         static_cast<ConstraintData&>(a).violation = 0.0;
+        static_cast<ConstraintData&>(a).active = false;
       }
       continue;
     }
+    if (t.constraint) static_cast<ConstraintData&>(*data.terms[i]->activation).active = true;
     t.cost->calc(*data.terms[i], x, u);
     data.cost += t.weight * data.terms[i]->cost;
   }

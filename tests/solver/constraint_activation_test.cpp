@@ -7,6 +7,9 @@
 #include <random>
 
 #include "quadmpc/solver/activation_augmented_lagrangian.hpp"
+#include "quadmpc/solver/cost_sum.hpp"
+#include "quadmpc/solver/residual.hpp"
+#include "quadmpc/solver/state_vector.hpp"
 
 namespace quadmpc::solver {
 namespace {
@@ -87,6 +90,41 @@ TEST(ConstraintActivation, ZeroMultipliersGiveTheQuadraticPenalty) {
   auto data = box.createData();
   box.calc(*data, Eigen::Vector2d(1.5, -0.5));
   EXPECT_NEAR(data->a, 0.5 / 0.01 * 0.25, 1e-12);
+}
+
+// In a cost sum: an inactive constraint term says so and reads as satisfied; switched back on it
+// is evaluated again.
+TEST(ConstraintActivation, AnInactiveTermReadsAsSatisfiedAndSaysSo) {
+  auto state = std::make_shared<StateVector>(2);
+  CostSum costs(state, 1);
+  const int index = costs.addConstraint(
+      "u_box", std::make_shared<ResidualControl>(state, Eigen::VectorXd::Zero(1)),
+      ConstraintSet::box(Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)),
+      0.1);
+  DataCollectorAbstract shared;
+  auto data = costs.createData(&shared);
+  ASSERT_EQ(data->constraints.size(), 1u);
+  const ConstraintData& c = *data->constraints[0];
+  const Eigen::Vector2d x(0.0, 0.0);
+  costs.calc(*data, x, Eigen::VectorXd::Constant(1, 3.0));
+  EXPECT_TRUE(c.active);
+  EXPECT_DOUBLE_EQ(c.violation, 2.0);
+  EXPECT_GT(data->cost, 0.0);
+  costs.term(index).active = false;
+  costs.calc(*data, x, Eigen::VectorXd::Constant(1, 3.0));
+  EXPECT_FALSE(c.active);
+  EXPECT_EQ(c.violation, 0.0);
+  EXPECT_EQ(data->cost, 0.0);
+  costs.term(index).active = true;
+  costs.calc(*data, x, Eigen::VectorXd::Constant(1, -3.0));
+  EXPECT_TRUE(c.active);
+  EXPECT_DOUBLE_EQ(c.violation, 2.0);
+  EXPECT_THROW(costs.constraintActivation(costs.addTerm(
+                   "plain",
+                   std::make_shared<CostModelResidual>(
+                       std::make_shared<ResidualControl>(state, Eigen::VectorXd::Zero(1))),
+                   1.0)),
+               std::invalid_argument);
 }
 
 TEST(ConstraintSet, RejectsBadBoxesAndMu) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "quadmpc/solver/residual.hpp"
@@ -51,20 +50,14 @@ ActionDataAbstract& ShootingNlp::data(int k) const {
 }
 
 // A constraint term switched off in its cost sum (CostSum::setActive) is skipped by calc and
-// keeps a stale residual; ConstraintData does not say which, so a residual poisoned with NaN
-// that survives a calc marks it. Activity is set-up state: it cannot change during a solve.
+// keeps a stale residual; its data says so after a calc (ConstraintData::active). Activity is
+// set-up state: it cannot change during a solve.
 void ShootingNlp::findActiveConstraints() {
   knots_.resize(static_cast<std::size_t>(T_ + 1));
-  for (int k = 0; k <= T_; ++k) {
-    for (ConstraintData* c : data(k).constraints) {
-      const_cast<ResidualData*>(c->residual)
-          ->r.setConstant(std::numeric_limits<double>::quiet_NaN());
-    }
-  }
   problem_->calc(xs_, us_);
   for (int k = 0; k <= T_; ++k) {
     for (const ConstraintData* c : data(k).constraints) {
-      knots_[static_cast<std::size_t>(k)].active.push_back(!c->residual->r.hasNaN());
+      knots_[static_cast<std::size_t>(k)].active.push_back(c->active);
     }
   }
 }

@@ -25,6 +25,9 @@ struct ConstraintData : ActivationData {
   // false: the constraint is evaluated (residual, Jacobians, violation) but adds nothing to the
   // cost (a = 0, ν̂ = 0), for a solver that handles it outside the knot (the Ipopt cross-check).
   bool in_cost = true;
+  // Whether the cost sum evaluated the term at its last calc (CostSum::setActive): an inactive
+  // one reads as satisfied, and its residual data is stale.
+  bool active = true;
   const ConstraintSet* set;  // the model's
   // The residual's data (r, Rx, Ru at the last calc/calcDiff), bound by the cost sum.
   const ResidualData* residual = nullptr;
