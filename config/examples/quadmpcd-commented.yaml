@@ -210,7 +210,8 @@ solver:                       # the whole-body FDDP MPC of the solver thread
                               # fddp and box-fddp see them as penalties
     cone_facets: 4            # 3..64 facets of the friction pyramid (8 with proxddp is closer)
     min_normal_force: 0.0     # N, lambda_z >= this on every stance foot
-    torque_limits: false      # the URDF's effort limits (box-fddp clamps them anyway)
+    torque_limits: false      # the URDF's effort limits as a constraint term (box-fddp and
+                              # proxddp clamp them anyway: Box-FDDP's projection)
     velocity_limits: false    # the URDF's joint velocity limits
     swing_clearance: false    # swinging feet above the ground the plan assumes
   proxddp:                    # the outer loop (solver/README.md)

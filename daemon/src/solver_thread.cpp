@@ -46,9 +46,9 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     shared.policy.solver_failure.store(true);
     return;
   }
-  spdlog::info("solver thread: {} knots x {} s, {} iteration(s) per solve, {} thread(s)",
-               config.solver.knots, config.solver.dt, config.solver.iterations,
-               config.solver.threads);
+  spdlog::info("solver thread: {}, {} knots x {} s, {} iteration(s) per solve, {} thread(s)",
+               toString(config.solver.method), config.solver.knots, config.solver.dt,
+               config.solver.iterations, config.solver.threads);
 
   dds::CommandSnapshot command;
   bool active = false;

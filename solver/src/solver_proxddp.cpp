@@ -10,7 +10,7 @@
 namespace quadmpc::solver {
 
 SolverProxDDP::SolverProxDDP(std::shared_ptr<ShootingProblem> problem)
-    : SolverFDDP(std::move(problem)) {
+    : SolverBoxFDDP(std::move(problem)) {
   // Convergence is the outer loop's decision (afterBackwardPass): a small gradient of the
   // augmented Lagrangian alone does not mean the multipliers are right.
   th_stop = 0.0;
@@ -114,7 +114,7 @@ void SolverProxDDP::multipliers(int k, Eigen::VectorXd& out) const {
 }
 
 void SolverProxDDP::evaluateDerivatives(bool first) {
-  SolverFDDP::evaluateDerivatives(first);
+  SolverBoxFDDP::evaluateDerivatives(first);
   computeConstraintStats();
 }
 
@@ -173,7 +173,7 @@ void SolverProxDDP::outerStep() {
 }
 
 bool SolverProxDDP::lineSearch() {
-  const bool accepted = SolverFDDP::lineSearch();
+  const bool accepted = SolverBoxFDDP::lineSearch();
   if (accepted) {
     // The accepted trial's evaluation is the new point's.
     computeConstraintStats();

@@ -58,6 +58,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # lynx and bison (the configs quadmpc-setup wrote): stand, trot at 0.25·sqrt(g·h), sit, exit.
   quadmpc_add_daemon_sim_test(daemon_sim_robots_test SOURCES daemon_sim_robots_test.cpp
     LABELS sim)
+  # ProxDDP as the MPC on a slippery floor (issue 16).
+  quadmpc_add_daemon_sim_test(daemon_sim_proxddp_test SOURCES daemon_sim_proxddp_test.cpp
+    LABELS sim)
   # The closed loop with every process under DDS Security (tools/keys/quadmpc-keys).
   quadmpc_add_daemon_sim_test(daemon_sim_secure_test
     SOURCES daemon_sim_secure_test.cpp ${PROJECT_SOURCE_DIR}/tests/security/support/keystore.cpp

@@ -150,6 +150,10 @@ class DaemonSimSession : public ::testing::Test {
                                      "imu.timeout_s=" + age_limit_s_,
                                      "--record",
                                      (dir_ / "telemetry").string()};
+    for (const auto& s : daemon_settings_) {
+      argv.push_back("--set");
+      argv.push_back(s);
+    }
     argv.insert(argv.end(), buses_.begin(), buses_.end());
     return std::make_unique<Child>(argv, (dir_ / "daemon.log").string());
   }
@@ -179,6 +183,7 @@ class DaemonSimSession : public ::testing::Test {
     const std::string urdf = "robots/" + robot_ + "/robot.urdf";
     replace("urdf: " + urdf, "urdf: " + source_path("config/" + urdf));
     replace("can_timeout_s: 0.1", "can_timeout_s: 0.3");
+    for (const auto& [from, to] : config_edits_) replace(from, to);
     config_ = (dir_ / (robot_ + ".yaml")).string();
     std::ofstream(config_) << s;
     return config_;
@@ -281,6 +286,10 @@ class DaemonSimSession : public ::testing::Test {
                                 kModeStand = 3, kModeLocomote = 4, kModeSitDown = 5, kModeFault = 6;
 
   std::string robot_, age_limit_s_;
+  // A test's own: quadmpcd --set KEY=VALUE settings, and text replacements in the config both
+  // programs read (set before config() is first called).
+  std::vector<std::string> daemon_settings_;
+  std::vector<std::pair<std::string, std::string>> config_edits_;
   std::array<int, 2> domains_ = {231, 250};  // the range lockFreeDomain picks from
   double standing_height_ = NAN;             // robot.standing_pose.base_position z of the config
   int domain_ = 0;

@@ -32,8 +32,6 @@ Options slippery(const std::string& robot, const std::string& method, bool push)
   o.settings = {"solver.method=" + method,
                 "solver.friction_coefficient=" + std::to_string(kPlannedFriction),
                 "solver.constraints.cone_facets=8"};
-  // Box-FDDP clamps the torques; ProxDDP states the same limits as constraints.
-  if (method == "proxddp") o.settings.push_back("solver.constraints.torque_limits=true");
   Event stand;
   stand.t = 0.05;
   stand.mode = dds::Mode::kStand;

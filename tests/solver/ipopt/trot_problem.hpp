@@ -28,6 +28,9 @@ inline TrotProblem q12Trot() {
   settings.mu = 0.3;
   settings.min_normal_force = 1.0;
   settings.torque_limits = true;
+  // The torque box as the constraint term only: the models' control bounds would have ProxDDP
+  // (a Box-FDDP underneath) project onto them instead, which the transcription does not see.
+  settings.torque_bounds = false;
   TrotProblem p;
   p.loco = std::make_unique<LocomotionProblem>(model, x0, settings);
   LocomotionCommand cmd;

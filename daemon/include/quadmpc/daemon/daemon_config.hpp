@@ -187,9 +187,12 @@ const char* toString(SolverMethod method);
 struct SolverConstraintConfig {
   int cone_facets = 4;            // the inscribed pyramid's facets (ProxDDP's default config: 8)
   double min_normal_force = 0.0;  // N on every stance foot
-  bool torque_limits = false;     // the URDF's effort limits (Box-FDDP clamps them anyway)
-  bool velocity_limits = false;   // the URDF's joint velocity limits
-  bool swing_clearance = false;   // swinging feet above the ground the plan assumes
+  // The URDF's effort limits as a constraint term. Box-FDDP and ProxDDP (a Box-FDDP underneath)
+  // project onto them anyway; as a penalty in the 1-iteration MPC they made bison's plans
+  // diverge at the start of a trot.
+  bool torque_limits = false;
+  bool velocity_limits = false;  // the URDF's joint velocity limits
+  bool swing_clearance = false;  // swinging feet above the ground the plan assumes
 };
 
 // solver.proxddp: the outer loop (solver_proxddp.hpp).

@@ -7,7 +7,7 @@
 
 namespace quadmpc::solver {
 
-class SolverBoxFDDP final : public SolverFDDP {
+class SolverBoxFDDP : public SolverFDDP {
  public:
   explicit SolverBoxFDDP(std::shared_ptr<ShootingProblem> problem);
 

@@ -3,6 +3,10 @@
 // Carpentier, IROS 2022 and T-RO 2025), on the knots' constraint terms (CostSum::addConstraint,
 // activation_augmented_lagrangian.hpp).
 //
+// Control bounds of the models (setControlBounds) stay Box-FDDP's: the projected-Newton box QP
+// for the gains and the clamped rollout. (As an augmented-Lagrangian penalty the torque box made
+// bison's 1-iteration MPC plans diverge at the start of a trot; the projection never did.)
+//
 // Inner loop: FDDP iterations (gaps allowed, closed by a full step; line search on the merit) on
 // the augmented Lagrangian  Σ cost + Σ_k w_k·a_k(r_k; ν_e, μ·μ_c), whose constraint terms the
 // knots evaluate with their multiplier estimates ν_e. The solver's μ is a scale: each
@@ -35,7 +39,7 @@
 #include <limits>
 #include <vector>
 
-#include "quadmpc/solver/solver_fddp.hpp"
+#include "quadmpc/solver/solver_box_fddp.hpp"
 
 namespace quadmpc::solver {
 
@@ -51,7 +55,7 @@ struct ProxIterate {
   bool multipliers_updated = false;
 };
 
-class SolverProxDDP : public SolverFDDP {
+class SolverProxDDP : public SolverBoxFDDP {
  public:
   explicit SolverProxDDP(std::shared_ptr<ShootingProblem> problem);
 
