@@ -22,7 +22,9 @@ using daemon::SafetyState;
 constexpr double kFloorFriction = 0.25;
 constexpr double kPlannedFriction = 0.2;
 
-Options slippery(const std::string& robot, const std::string& method, bool push) {
+enum class Task { kTrot, kPush, kTurn };
+
+Options slippery(const std::string& robot, const std::string& method, Task task) {
   static int instance = 0;
   Options o;
   o.config = test::source_path("config/" + robot + ".yaml");
@@ -36,8 +38,8 @@ Options slippery(const std::string& robot, const std::string& method, bool push)
   stand.t = 0.05;
   stand.mode = dds::Mode::kStand;
   o.events.push_back(stand);
-  o.events.push_back(locomote(3.0, 0.4, 0.0));
-  if (push) {
+  o.events.push_back(task == Task::kTurn ? locomote(3.0, 0.0, 0.6) : locomote(3.0, 0.4, 0.0));
+  if (task == Task::kPush) {
     Event p;
     p.t = 7.0;
     p.kind = Event::Kind::Push;
@@ -53,23 +55,24 @@ struct Outcome {
   Summary summary;
 };
 
-Outcome runOne(const std::string& robot, const std::string& method, bool push) {
-  const Result r = run(slippery(robot, method, push));
+Outcome runOne(const std::string& robot, const std::string& method, Task task) {
+  const Result r = run(slippery(robot, method, task));
   Outcome out;
   out.summary = summarize(r);
   out.stood =
       window(r, 4.0, r.duration, SafetyState::Locomote).all_in_state && r.failed_solves == 0;
   std::printf("%s %s%s: %s, foot slip %.2f mm a stance, planned violation median %.3g max %.3g\n",
-              robot.c_str(), method.c_str(), push ? " + 40 N push" : "",
+              robot.c_str(), method.c_str(),
+              task == Task::kPush ? " + 40 N push" : (task == Task::kTurn ? " turning" : ""),
               out.stood ? "stood" : "FELL", out.summary.foot_slip_mm,
               out.summary.plan_violation_median, out.summary.plan_violation_max);
   if (!out.stood) std::printf("%s", transitions(r).c_str());
   return out;
 }
 
-void compare(const std::string& robot, bool push) {
-  const Outcome box = runOne(robot, "box-fddp", push);
-  const Outcome prox = runOne(robot, "proxddp", push);
+void compare(const std::string& robot, Task task) {
+  const Outcome box = runOne(robot, "box-fddp", task);
+  const Outcome prox = runOne(robot, "proxddp", task);
   EXPECT_TRUE(box.stood);
   EXPECT_TRUE(prox.stood);
   // The bound stated for ProxDDP's 1-iteration plans: the median plan within 0.5 (N of a cone,
@@ -83,13 +86,16 @@ void compare(const std::string& robot, bool push) {
 }
 
 TEST(ProxDdpClosedLoop, Q12TrotsOnASlipperyFloor) {
-  compare("q12", false);
+  compare("q12", Task::kTrot);
 }
 TEST(ProxDdpClosedLoop, Q12TakesA40NewtonPushOnASlipperyFloor) {
-  compare("q12", true);
+  compare("q12", Task::kPush);
+}
+TEST(ProxDdpClosedLoop, Q12TurnsOnASlipperyFloor) {
+  compare("q12", Task::kTurn);
 }
 TEST(ProxDdpClosedLoop, LynxTrotsOnASlipperyFloor) {
-  compare("lynx", false);
+  compare("lynx", Task::kTrot);
 }
 
 }  // namespace

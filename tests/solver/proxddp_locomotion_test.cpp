@@ -61,16 +61,27 @@ Violations violations(const LocomotionProblem& loco) {
   return v;
 }
 
-TEST(ProxDdpLocomotion, TrotOnASlipperyFloorStaysInTheCone) {
+// A static walk: one foot at a time (RH, RF, LH, LF), 10 knots a swing between 3-knot stances
+// on all feet.
+std::vector<StanceMask> walkSchedule() {
+  std::vector<StanceMask> s;
+  auto add = [&](StanceMask m, int n) {
+    for (int i = 0; i < n; ++i) s.push_back(m);
+  };
+  add(kAll, 3);
+  for (int foot : {3, 1, 2, 0}) {
+    add(static_cast<StanceMask>(kAll & ~(1 << foot)), 10);
+    add(kAll, 3);
+  }
+  return s;
+}
+
+// FDDP on the penalties against ProxDDP, cold and warm one knot later, on one gait's horizon.
+void slipperyFloor(const char* gait, const std::vector<StanceMask>& schedule,
+                   const LocomotionCommand& cmd) {
   auto model = q12Model();
   const Eigen::VectorXd x0 = q12StandingState(*model);
-  const auto schedule = trotSchedule();
   const int T = static_cast<int>(schedule.size());
-  LocomotionCommand cmd;
-  cmd.vx = 0.4;
-  cmd.yaw_rate = 0.4;
-  cmd.body_height = 0.2848;
-  cmd.step_height = 0.05;
 
   // FDDP on the penalties.
   LocomotionProblem penalized(model, x0, slipperySettings(T));
@@ -95,9 +106,9 @@ TEST(ProxDdpLocomotion, TrotOnASlipperyFloorStaysInTheCone) {
   constrained.problem()->calc(prox.xs(), prox.us());
   const Violations hard = violations(constrained);
   std::printf(
-      "trot, friction 0.3: FDDP (penalty) cone excess %.3g of the normal force, other "
+      "%s, friction 0.3: FDDP (penalty) cone excess %.3g of the normal force, other "
       "violations %.3g; ProxDDP cold %s in %d iterations (mu %.1e): cone %.3g, others %.3g\n",
-      with_penalty.cone_relative, with_penalty.others, converged ? "converged" : "stopped",
+      gait, with_penalty.cone_relative, with_penalty.others, converged ? "converged" : "stopped",
       cold_iterations, prox.mu(), hard.cone_relative, hard.others);
   EXPECT_GT(with_penalty.cone_relative, 1e-3) << "the penalty should let the forces slip out";
   ASSERT_TRUE(converged) << prox.iterations() << " iterations, violation "
@@ -122,6 +133,24 @@ TEST(ProxDdpLocomotion, TrotOnASlipperyFloorStaysInTheCone) {
   EXPECT_LT(prox.iterations(), cold_iterations);
   constrained.problem()->calc(prox.xs(), prox.us());
   EXPECT_LE(violations(constrained).cone_relative, 1e-4);
+}
+
+TEST(ProxDdpLocomotion, TrotOnASlipperyFloorStaysInTheCone) {
+  LocomotionCommand cmd;
+  cmd.vx = 0.4;
+  cmd.yaw_rate = 0.4;
+  cmd.body_height = 0.2848;
+  cmd.step_height = 0.05;
+  slipperyFloor("trot", trotSchedule(), cmd);
+}
+
+TEST(ProxDdpLocomotion, WalkOnASlipperyFloorStaysInTheCone) {
+  LocomotionCommand cmd;
+  cmd.vx = 0.3;
+  cmd.yaw_rate = 0.3;
+  cmd.body_height = 0.2848;
+  cmd.step_height = 0.05;
+  slipperyFloor("walk", walkSchedule(), cmd);
 }
 
 TEST(ProxDdpLocomotion, MpcSolvesDoNotAllocate) {
