@@ -21,25 +21,30 @@ using daemon::SafetyState;
 
 constexpr double kFaultAt = 5.0;
 
-Options trotWithImuFault(Event::Imu kind, double duration, double spike = 0.0) {
+// q12 stands, trots at 0.5 m/s from 2.5 s, and meets `fault` at kFaultAt.
+Options trotWith(Event fault) {
   static int instance = 0;
   Options o;
   o.config = test::source_path("config/q12.yaml");
   o.duration = 8.0;
-  o.udp_port_base = 41000 + static_cast<int>(::getpid() % 400) * 20 + 4 * (instance++ % 5);
+  o.udp_port_base = 41000 + static_cast<int>(::getpid() % 400) * 20 + 4 * (instance++ % 10);
   Event stand;
   stand.t = 0.05;
   stand.mode = dds::Mode::kStand;
   o.events.push_back(stand);
   o.events.push_back(locomote(2.5, 0.5, 0.0));
-  Event fault;
   fault.t = kFaultAt;
+  o.events.push_back(fault);
+  return o;
+}
+
+Options trotWithImuFault(Event::Imu kind, double duration, double spike = 0.0) {
+  Event fault;
   fault.kind = Event::Kind::ImuFault;
   fault.imu = kind;
   fault.duration = duration;
   fault.spike = spike;
-  o.events.push_back(fault);
-  return o;
+  return trotWith(fault);
 }
 
 // When the robot first reached DAMPING after the fault, and the transition's text (-1: never).
@@ -103,6 +108,78 @@ TEST(ImuFaults, ASpikeOfTenMillisecondsIsRiddenThrough) {
               after.tilt);
   EXPECT_TRUE(after.all_in_state) << transitions(r);
   EXPECT_GT(after.z_min, 0.2);
+}
+
+}  // namespace
+}  // namespace quadmpc::lockstep
+
+// The CAN rows of the fault campaign: every bus loses each frame, each way, with probability p
+// from t = 5 s (commands to the motors and their replies alike). A motor whose replies stop for
+// safety.motor_timeout_s (5 ms shipped) damps the robot; a few lost replies in a row are ridden
+// through on the last feedback.
+namespace quadmpc::lockstep {
+namespace {
+
+Options trotWithCanLoss(double probability, double duration = 0.0) {
+  Event loss;
+  loss.kind = Event::Kind::CanLoss;
+  loss.loss = probability;
+  loss.duration = duration;
+  return trotWith(loss);
+}
+
+TEST(CanFaults, OnePercentFrameLossIsRiddenThrough) {
+  const Result r = run(trotWithCanLoss(0.01));
+  const Window after = window(r, kFaultAt, 8.0, SafetyState::Locomote);
+  std::printf("CAN loss 1 %%: %s, forward %.3f m/s\n",
+              after.all_in_state ? "rode through" : "left LOCOMOTE", after.vx);
+  EXPECT_TRUE(after.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(after.vx - 0.5), 0.1);
+}
+
+TEST(CanFaults, FivePercentFrameLossIsRiddenThrough) {
+  const Result r = run(trotWithCanLoss(0.05));
+  const Window after = window(r, kFaultAt, 8.0, SafetyState::Locomote);
+  std::printf("CAN loss 5 %%: %s, forward %.3f m/s\n",
+              after.all_in_state ? "rode through" : "left LOCOMOTE", after.vx);
+  EXPECT_TRUE(after.all_in_state) << transitions(r);
+  EXPECT_GT(after.z_min, 0.2);
+}
+
+// At 20 % a motor's replies stop for the 5 ms timeout somewhere within a second (the chance of a
+// lost command or reply is 36 % a tick, so five in a row on one of 12 motors is 7e-3 a tick):
+// the daemon damps and says which motor.
+TEST(CanFaults, TwentyPercentFrameLossDampsOnAMotorTimeout) {
+  const Result r = run(trotWithCanLoss(0.20));
+  std::string why;
+  const double at = dampedAt(r, &why);
+  std::printf("CAN loss 20 %%: DAMPING after %.1f ms (%s)\n", (at - kFaultAt) * 1e3, why.c_str());
+  ASSERT_GE(at, kFaultAt) << transitions(r);
+  EXPECT_LE(at - kFaultAt, 1.0);
+  EXPECT_NE(why.find("motor"), std::string::npos) << why;
+}
+
+// Every bus silent (all frames lost both ways) for a burst: shorter than the 5 ms motor timeout
+// the robot rides through on the last feedback; longer, it damps at the timeout.
+TEST(CanFaults, AThreeMillisecondSilenceOfEveryBusIsRiddenThrough) {
+  const Result r = run(trotWithCanLoss(1.0, 0.003));
+  const Window after = window(r, kFaultAt, 8.0, SafetyState::Locomote);
+  std::printf("CAN silence 3 ms: %s, forward %.3f m/s\n",
+              after.all_in_state ? "rode through" : "left LOCOMOTE", after.vx);
+  EXPECT_TRUE(after.all_in_state) << transitions(r);
+}
+
+TEST(CanFaults, ATwentyMillisecondSilenceDampsAtTheMotorTimeout) {
+  const Result r = run(trotWithCanLoss(1.0, 0.020));
+  std::string why;
+  const double at = dampedAt(r, &why);
+  std::printf("CAN silence 20 ms: DAMPING after %.1f ms (%s)\n", (at - kFaultAt) * 1e3,
+              why.c_str());
+  ASSERT_GE(at, kFaultAt) << transitions(r);
+  // The last reply came up to a tick before the silence began.
+  EXPECT_GE(at - kFaultAt, 0.0049);
+  EXPECT_LE(at - kFaultAt, 0.0071);
+  EXPECT_NE(why.find("motor timeout"), std::string::npos) << why;
 }
 
 }  // namespace

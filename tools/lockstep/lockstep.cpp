@@ -164,6 +164,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   double push_until = -1.0;
   const Event* imu_fault = nullptr;  // the IMU fault in force, if any
   double imu_fault_until = 0.0;
+  double loss_until = -1.0;    // when a CanLoss event's loss ends (-1: none pending)
   daemon::ImuSample last_imu;  // the newest reading sent (a frozen IMU repeats it)
   bool planner_active = false;
   sim::GroundTruth truth;
@@ -209,7 +210,17 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
           imu_fault = &e;
           imu_fault_until = t + e.duration;
           break;
+        case Event::Kind::CanLoss:
+          for (std::size_t b = 0; b < simulation.bus_count(); ++b) {
+            simulation.set_frame_loss(b, e.loss);
+          }
+          loss_until = e.duration > 0.0 ? t + e.duration : -1.0;
+          break;
       }
+    }
+    if (loss_until >= 0.0 && t >= loss_until) {
+      for (std::size_t b = 0; b < simulation.bus_count(); ++b) simulation.set_frame_loss(b, 0.0);
+      loss_until = -1.0;
     }
     if (imu_fault != nullptr && t >= imu_fault_until) imu_fault = nullptr;
     if (push_until >= 0.0 && t >= push_until) {

@@ -27,7 +27,7 @@ namespace quadmpc::lockstep {
 
 // A scripted change at time t (simulated seconds).
 struct Event {
-  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault };
+  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault, CanLoss };
   // ImuFault: for `duration`, the IMU sends nothing (Dropout), repeats its last reading exactly
   // (Freeze: a hung driver), or adds `spike` to its gyro, rad/s, and 10 × spike to its
   // accelerometer, m/s² (Spike).
@@ -42,6 +42,9 @@ struct Event {
   int motor = 0;                                    // SilenceMotor: motor-table index
   Imu imu = Imu::Dropout;                           // ImuFault
   double spike = 0.0;                               // ImuFault Spike: rad/s
+  // CanLoss: every bus loses each frame, each way, with this probability, for `duration` (0:
+  // for the rest of the run).
+  double loss = 0.0;
 };
 
 struct Options {
