@@ -182,5 +182,25 @@ TEST(CanFaults, ATwentyMillisecondSilenceDampsAtTheMotorTimeout) {
   EXPECT_NE(why.find("motor timeout"), std::string::npos) << why;
 }
 
+// A motor reboots while the robot trots: silent for 100 ms (its own CAN timeout disables it),
+// then it answers again, disabled. The daemon damps at its 5 ms timeout and stays damped after
+// the motor is back: a rebooted motor is never driven again without the operator.
+TEST(CanFaults, AMotorRebootDampsAndTheDaemonStaysDampedAfterIt) {
+  Event reboot;
+  reboot.kind = Event::Kind::SilenceMotor;
+  reboot.motor = 4;  // FR_thigh_joint
+  reboot.duration = 0.1;
+  const Result r = run(trotWith(reboot));
+  std::string why;
+  const double at = dampedAt(r, &why);
+  std::printf("motor reboot (100 ms silent): DAMPING after %.1f ms (%s), state at the end %d\n",
+              (at - kFaultAt) * 1e3, why.c_str(), r.samples.back().state);
+  ASSERT_GE(at, kFaultAt) << transitions(r);
+  EXPECT_LE(at - kFaultAt, 0.0071);
+  EXPECT_NE(why.find("motor 4 silent"), std::string::npos) << why;
+  // Back for 2.9 s by the end of the run, and still damped.
+  EXPECT_TRUE(window(r, kFaultAt + 0.2, 8.0, SafetyState::Damping).all_in_state) << transitions(r);
+}
+
 }  // namespace
 }  // namespace quadmpc::lockstep

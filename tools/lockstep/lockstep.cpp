@@ -164,7 +164,9 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   double push_until = -1.0;
   const Event* imu_fault = nullptr;  // the IMU fault in force, if any
   double imu_fault_until = 0.0;
-  double loss_until = -1.0;    // when a CanLoss event's loss ends (-1: none pending)
+  double loss_until = -1.0;  // when a CanLoss event's loss ends (-1: none pending)
+  int rebooting_motor = -1;  // a SilenceMotor event's motor that answers again at reboot_at
+  double reboot_at = 0.0;
   daemon::ImuSample last_imu;  // the newest reading sent (a frozen IMU repeats it)
   bool planner_active = false;
   sim::GroundTruth truth;
@@ -200,6 +202,10 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
           break;
         case Event::Kind::SilenceMotor:
           simulation.set_motor_silent(static_cast<std::size_t>(e.motor), true);
+          if (e.duration > 0.0) {
+            rebooting_motor = e.motor;
+            reboot_at = t + e.duration;
+          }
           break;
         case Event::Kind::EStop:
           command.estop_latched = true;
@@ -217,6 +223,10 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
           loss_until = e.duration > 0.0 ? t + e.duration : -1.0;
           break;
       }
+    }
+    if (rebooting_motor >= 0 && t >= reboot_at) {
+      simulation.set_motor_silent(static_cast<std::size_t>(rebooting_motor), false);
+      rebooting_motor = -1;
     }
     if (loss_until >= 0.0 && t >= loss_until) {
       for (std::size_t b = 0; b < simulation.bus_count(); ++b) simulation.set_frame_loss(b, 0.0);

@@ -38,10 +38,12 @@ struct Event {
   dds::Gait gait = dds::Gait::kTrot;
   dds::Velocity velocity;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // Push: world frame, N
-  double duration = 0.0;                            // Push: s
-  int motor = 0;                                    // SilenceMotor: motor-table index
-  Imu imu = Imu::Dropout;                           // ImuFault
-  double spike = 0.0;                               // ImuFault Spike: rad/s
+  // Push: s. SilenceMotor: how long until the motor answers again (a reboot: its own CAN
+  // timeout has disabled it meanwhile); 0 for the rest of the run.
+  double duration = 0.0;
+  int motor = 0;           // SilenceMotor: motor-table index
+  Imu imu = Imu::Dropout;  // ImuFault
+  double spike = 0.0;      // ImuFault Spike: rad/s
   // CanLoss: every bus loses each frame, each way, with this probability, for `duration` (0:
   // for the rest of the run).
   double loss = 0.0;
