@@ -102,7 +102,7 @@ TEST(QuadmpcdCli, SaysWhenSchedulingIsNotAppliedAndStopsCleanlyOnSigterm) {
   EXPECT_NE(out.find("control thread runs without real-time scheduling: CPU affinity 1000:"),
             std::string::npos)
       << out;
-  EXPECT_NE(out.find("solver thread: 50 knots x 0.01 s"), std::string::npos) << out;
+  EXPECT_NE(out.find("solver thread: box-fddp, 50 knots x 0.01 s"), std::string::npos) << out;
   EXPECT_NE(out.find("motors disabled"), std::string::npos) << out;
 }
 
