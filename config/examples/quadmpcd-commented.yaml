@@ -223,4 +223,3 @@ solver:                       # the whole-body FDDP MPC of the solver thread
     update_multipliers_at_exit: true  # the MPC form: one damped multiplier step per solve
     multiplier_step: 0.2      # 0..1, beta of nu <- (1 - beta) nu + beta nu_hat
     multiplier_limit: 1000.0  # cap of a multiplier (KKT units)
-    dual_gate: 1.0e+30        # update only when the solve's |Qu|_inf is below this

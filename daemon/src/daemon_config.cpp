@@ -455,7 +455,6 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
       p.boolean("update_multipliers_at_exit", pc.update_multipliers_at_exit);
       p.number("multiplier_limit", pc.multiplier_limit, 0.0, 1e12);
       p.number("multiplier_step", pc.multiplier_step, 0.0, 1.0);
-      p.number("dual_gate", pc.dual_gate, 0.0, 1e30);
       p.rejectUnknown();
       if (pc.mu_min > pc.mu_init) {
         errors.push_back(fmt::format("{}: solver.proxddp.mu_min ({}) exceeds mu_init ({})", file,

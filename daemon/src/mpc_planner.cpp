@@ -153,7 +153,6 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
       prox->update_multipliers_at_exit = pc.update_multipliers_at_exit;
       prox->multiplier_limit = pc.multiplier_limit;
       prox->multiplier_step = pc.multiplier_step;
-      prox->mpc_dual_gate = pc.dual_gate;
       prox->resetMultipliers();
       proxddp_ = prox.get();
       solver_ = std::move(prox);

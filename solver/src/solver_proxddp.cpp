@@ -193,7 +193,6 @@ void SolverProxDDP::endSolve() {
   // (violations of 1e11 within a second). The cap keeps a row nothing can satisfy (a state-only
   // limit the measured first state already breaks) from winding its multiplier up.
   if (!update_multipliers_at_exit || !data_at_current_point_ || !std::isfinite(cost_)) return;
-  if (!(dual_infeasibility_ <= mpc_dual_gate)) return;
   const double beta = multiplier_step;
   for (int k = 0; k <= problem_->T(); ++k) {
     const double cap = multiplier_limit / knotWeight(k);  // in the activation's units

@@ -207,7 +207,6 @@ struct ProxDdpConfig {
   // β of ν_e ← (1 − β)·ν_e + β·ν̂. The full step (1) wound the multipliers up within seconds on
   // lynx at friction 0.25 (plans diverged); 0.2 kept every lockstep run standing.
   double multiplier_step = 0.2;
-  double dual_gate = 1e30;  // update only when the solve's ‖Qu‖∞ is below this
 };
 
 // The solver thread's MPC (mpc_planner.hpp).

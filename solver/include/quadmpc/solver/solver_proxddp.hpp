@@ -36,7 +36,6 @@
 //
 // No heap allocation in solve after construction.
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "quadmpc/solver/solver_box_fddp.hpp"
@@ -75,10 +74,8 @@ class SolverProxDDP : public SolverBoxFDDP {
   // re-evaluation would double an iteration's cost); multipliers capped at multiplier_limit.
   bool update_multipliers_at_exit = false;
   double multiplier_limit = 1e3;  // KKT units (N for a force row, N·m per rad for a limit…)
-  // Of the MPC update: ν_e ← (1 − β)·ν_e + β·ν̂, taken only when the solve's ‖Qu‖∞ is within
-  // mpc_dual_gate (a plan far from its inner optimum says little about the multipliers).
+  // β of the MPC update ν_e ← (1 − β)·ν_e + β·ν̂.
   double multiplier_step = 1.0;
-  double mpc_dual_gate = std::numeric_limits<double>::infinity();
   std::uint64_t multiplierUpdates() const { return multiplier_updates_; }
 
   // Cold start of the dual variables: every ν_e = 0, μ = mu_init, tolerances from μ.
