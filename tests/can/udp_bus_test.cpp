@@ -56,6 +56,35 @@ TEST(UdpBus, MalformedDatagramsAreCountedAndDropped) {
   EXPECT_EQ(hub->stats().malformed, 2u);
 }
 
+TEST(UdpBus, HubOnlyRefusesAPortSomeoneElseHoldsWhereTheDefaultJoinsIt) {
+  const std::string spec = new_udp_spec();
+  auto hub = open_can_bus(spec);
+  BusOptions hub_only;
+  hub_only.udp_hub_only = true;
+  try {
+    open_can_bus(spec, hub_only);
+    ADD_FAILURE() << "a hub-only bus joined the hub already on " << spec;
+  } catch (const CanOpenError& e) {
+    EXPECT_NE(std::string(e.what()).find(spec), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("in use"), std::string::npos) << e.what();
+  }
+  // Without the option the second endpoint joins the first as a client: frames cross.
+  auto client = open_can_bus(spec);
+  CanFrame f;
+  f.id = 0x12;
+  f.len = 1;
+  f.data[0] = 7;
+  ASSERT_EQ(client->send(std::span<const CanFrame>(&f, 1)).sent, 1u);
+  std::array<CanFrame, 2> out;
+  std::size_t got = 0;
+  for (int i = 0; i < 50 && got == 0; ++i) {
+    hub->wait_readable(20);
+    got += hub->receive(out).received;
+  }
+  ASSERT_EQ(got, 1u);
+  EXPECT_EQ(out[0].id, 0x12u);
+}
+
 TEST(SocketCanBus, OpenFailsWithAMessageNamingTheInterface) {
   // On this project's CI kernel there is no CAN at all; inside the VM there is no "can7".
   try {

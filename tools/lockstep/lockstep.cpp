@@ -11,7 +11,10 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "quadmpc/can/can_bus.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
 #include "quadmpc/daemon/mpc_planner.hpp"
 #include "quadmpc/dynamics/configuration.hpp"
@@ -101,6 +104,39 @@ class PortBlock {
   std::vector<int> fds_;
 };
 
+// The simulator as the hub of every bus, on consecutive udp:// ports from `base` on. The
+// PortBlock probe skips ports in use; the simulator then binds them hub-only, so a port another
+// process took between the probe and the bind (loading the scene takes a while) fails the bind
+// and the next block is tried, instead of joining that process's bus: a run that did so lost
+// every frame, waited out serveAll's limit each tick and ran for an hour.
+std::unique_ptr<sim::Simulation> openSimulation(const Options& options, int base,
+                                                std::vector<std::string>& buses) {
+  const daemon::DaemonConfig as_given =
+      daemon::loadDaemonConfig(options.config, {}, options.settings);
+  const int count = static_cast<int>(as_given.motors.buses.size());
+  for (int attempt = 0;; ++attempt, base += count) {
+    PortBlock ports(base, count);
+    base = ports.base();
+    buses.clear();
+    for (int b = 0; b < count; ++b) {
+      buses.push_back(as_given.motors.buses[static_cast<std::size_t>(b)].name +
+                      "=udp://127.0.0.1:" + std::to_string(base + b));
+    }
+    sim::SimConfig sim_config = sim::load_sim_config(options.config);
+    sim::apply_bus_overrides(sim_config, buses);
+    if (!options.terrain.empty()) sim_config.simulator.terrain = options.terrain;
+    if (!std::isnan(options.friction)) sim_config.simulator.friction = options.friction;
+    sim_config.simulator.udp_hub_only = true;
+    ports.release();
+    try {
+      return std::make_unique<sim::Simulation>(sim_config);
+    } catch (const can::CanOpenError& e) {
+      if (attempt >= 16) throw;
+      std::fprintf(stderr, "quadmpc-lockstep: %s; trying the next ports\n", e.what());
+    }
+  }
+}
+
 }  // namespace
 
 RobotSize robotSize(const Options& options) {
@@ -112,31 +148,15 @@ RobotSize robotSize(const Options& options) {
 }
 
 Result run(const Options& options, const std::function<void(const Sample&)>& progress) {
-  // Every bus of the config, on consecutive udp:// ports.
   std::vector<std::string> buses;
-  std::unique_ptr<PortBlock> ports;
-  {
-    const daemon::DaemonConfig as_given =
-        daemon::loadDaemonConfig(options.config, {}, options.settings);
-    ports = std::make_unique<PortBlock>(options.udp_port_base,
-                                        static_cast<int>(as_given.motors.buses.size()));
-    const int base = ports->base();
-    for (std::size_t b = 0; b < as_given.motors.buses.size(); ++b) {
-      buses.push_back(as_given.motors.buses[b].name +
-                      "=udp://127.0.0.1:" + std::to_string(base + static_cast<int>(b)));
-    }
-  }
-  sim::SimConfig sim_config = sim::load_sim_config(options.config);
-  sim::apply_bus_overrides(sim_config, buses);
-  if (!options.terrain.empty()) sim_config.simulator.terrain = options.terrain;
-  if (!std::isnan(options.friction)) sim_config.simulator.friction = options.friction;
-  const sim::Terrain terrain = sim::makeTerrain(sim_config.simulator.terrain);
+  const std::unique_ptr<sim::Simulation> owned_simulation =
+      openSimulation(options, options.udp_port_base, buses);
+  sim::Simulation& simulation = *owned_simulation;
+  const sim::Terrain terrain = sim::makeTerrain(simulation.config().simulator.terrain);
   const daemon::DaemonConfig config =
       daemon::loadDaemonConfig(options.config, buses, options.settings);
   const auto model = std::make_shared<const dynamics::Model>(daemon::buildRobotModel(config));
 
-  ports->release();
-  sim::Simulation simulation(sim_config);  // first on each port: the hub
   auto shared = std::make_unique<daemon::SharedState>();
   daemon::ControlLoop loop(config, *model, *shared);
   daemon::MpcPlanner planner(model, config);

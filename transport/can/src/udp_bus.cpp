@@ -135,7 +135,7 @@ class UdpBus final : public CanBus {
       is_hub_ = true;
       return;
     }
-    if (errno != EADDRINUSE) fail("bind");
+    if (errno != EADDRINUSE || options.udp_hub_only) fail("bind");
     sockaddr_in any{};
     any.sin_family = AF_INET;
     any.sin_addr.s_addr = htonl(INADDR_LOOPBACK);

@@ -84,6 +84,7 @@ Simulation::Simulation(const SimConfig& config, const WarningSink& warn)
     bus.name = table.buses[b].name;
     bus.log_interface = log_interface_name(table.buses[b]);
     can::BusOptions options;
+    options.udp_hub_only = config_.simulator.udp_hub_only;
     for (std::size_t i = 0; i < motors_.size(); ++i) {
       if (motors_[i].table.bus_index == b) {
         bus.motors.push_back(i);

@@ -69,6 +69,10 @@ struct BusOptions {
   bool deliver_error_frames = false;
   // Accept and send CAN FD frames.
   bool fd_frames = false;
+  // udp:// only: open as the port's hub or fail (CanOpenError). Without it, an endpoint that
+  // finds its port taken joins whoever holds it, which is right for a daemon joining its
+  // simulator but lets a simulator that lost a race for a port join a stranger's bus.
+  bool udp_hub_only = false;
 };
 
 class CanBus {

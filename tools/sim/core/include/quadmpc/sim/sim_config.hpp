@@ -67,6 +67,9 @@ struct SimulatorSection {
   double ground_truth_rate_hz = 500.0;  // CSV rows and the ground-truth topic
   ImuSettings imu;
   MotorSettings motors;
+  // Not a YAML key: tools that pick free udp:// ports set it, so that a port another process
+  // took first fails the simulator's start (CanOpenError) instead of joining that process's bus.
+  bool udp_hub_only = false;
 };
 
 struct SimConfig {
