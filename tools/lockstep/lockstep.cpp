@@ -172,6 +172,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
 
   Result result;
   std::uint64_t& lost_frames = result.lost_frames;
+  int starved_ticks = 0;  // consecutive ticks whose frames never reached the simulator
   result.duration = options.duration;
   result.standing_height = config.robot.standing_height;
   result.mass = dynamics::totalMass(*model);
@@ -259,7 +260,17 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     }
 
     // Simulator: answer the previous tick's frames, step, IMU.
-    lost_frames += serveAll(simulation, framesSent(loop) - lost_frames);
+    const std::uint64_t lost_now = serveAll(simulation, framesSent(loop) - lost_frames);
+    lost_frames += lost_now;
+    // A lost datagram is rare on loopback; frames lost tick after tick mean the buses go
+    // somewhere else, and each such tick waits 200 ms: fail now, not at the test's timeout.
+    starved_ticks = lost_now > 0 ? starved_ticks + 1 : 0;
+    if (starved_ticks > 25) {
+      throw std::runtime_error(
+          "quadmpc-lockstep: the simulator got none of the control loop's frames for 25 ticks "
+          "(another process on the udp:// ports?): " +
+          std::to_string(lost_frames) + " lost");
+    }
     const sim::StepOutputs stepped = simulation.step();
     const bool imu_dropped = imu_fault != nullptr && imu_fault->imu == Event::Imu::Dropout;
     if (stepped.imu && !imu_dropped) {
