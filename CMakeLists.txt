@@ -20,6 +20,9 @@ option(QUADMPC_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(QUADMPC_BUILD_SIM "Build the MuJoCo simulator and the MuJoCo cross-checks" ON)
 # The fuzz preset: the libFuzzer targets of tests/fuzz instead of the test suite (clang only).
 option(QUADMPC_FUZZ "Build the libFuzzer targets (tools/fuzz)" OFF)
+# The tsan preset: the solver's parallel regions on std::thread, which ThreadSanitizer can follow
+# (solver/src/thread_team.hpp).
+option(QUADMPC_TEAM_STD_THREADS "Run the solver's parallel regions on std::thread, not OpenMP" OFF)
 
 find_program(QUADMPC_CCACHE ccache)
 if(QUADMPC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

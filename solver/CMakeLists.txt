@@ -23,6 +23,7 @@ quadmpc_add_library(solver
     src/shooting_problem.cpp
     src/solver_box_fddp.cpp
     src/solver_ddp.cpp
+    src/solver_ddp_parallel_backward.cpp
     src/solver_fddp.cpp
     src/solver_proxddp.cpp
     src/state.cpp
@@ -38,6 +39,9 @@ quadmpc_add_library(solver
     src/multibody/walking_benchmark.cpp
   PUBLIC_LIBS Eigen3::Eigen quadmpc::dynamics
   PRIVATE_LIBS OpenMP::OpenMP_CXX)
+if(QUADMPC_TEAM_STD_THREADS)
+  target_compile_definitions(quadmpc_solver PRIVATE QUADMPC_TEAM_STD_THREADS)
+endif()
 
 if(QUADMPC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

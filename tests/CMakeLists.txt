@@ -79,6 +79,14 @@ add_test(NAME tools.bench_gait_proxddp
     --constrained --method proxddp --knots-per-step 5 --repeats 2)
 set_tests_properties(tools.bench_gait_proxddp PROPERTIES LABELS "unit"
   PASS_REGULAR_EXPRESSION "\"method\": \"proxddp\",\n  \"constrained\": true")
+add_test(NAME tools.bench_lq_parallel_riccati
+  COMMAND $<TARGET_FILE:quadmpc-bench> lq --nx 20 --nu 6 --knots 10 --repeats 2 --threads 2
+    --parallel-riccati on)
+set_tests_properties(tools.bench_lq_parallel_riccati PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "\"parallel_riccati\": \"on\",\n  \"repeats\": 2,\n  \"backward_ms\"")
+add_test(NAME tools.bench_exchange COMMAND $<TARGET_FILE:quadmpc-bench> exchange --repeats 10)
+set_tests_properties(tools.bench_exchange PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "\"exchange_us\": [0-9.]+")
 
 # The executables the tsan preset runs: `cmake --build build/tsan --target threading_tests`.
 get_property(threading_tests GLOBAL PROPERTY QUADMPC_THREADING_TESTS)

@@ -189,6 +189,11 @@ solver:                       # the whole-body FDDP MPC of the solver thread
   dt: 0.01                    # 0.001..0.1 s between knots (50 x 0.01 = 0.5 s horizon)
   iterations: 1               # 1..100 FDDP iterations per solve
   threads: 1                  # 1..64 OpenMP threads
+  parallel_riccati: auto      # auto | on | off: the backward pass on those threads too, each
+                              # knot's Riccati step split by columns (the same gains as the
+                              # serial pass). auto times both ways in the first solves and keeps
+                              # the faster (it logs its choice); it pays where cores exchange
+                              # cache lines fast (quadmpc-bench exchange)
   rate_hz: 100                # solves per second on absolute deadlines (1..1000)
   max_duty_cycle: 0.8         # 0.1..1: the share of its core the solver may take; after a
                               # solve it rests >= solve x (1 - d) / d, so that it never uses up

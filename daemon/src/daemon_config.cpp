@@ -423,6 +423,14 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("dt", v.dt, 1e-3, 0.1);
     s.integer("iterations", v.iterations, 1, 100);
     s.integer("threads", v.threads, 1, 64);
+    std::string parallel_riccati = toString(v.parallel_riccati);
+    s.text("parallel_riccati", parallel_riccati);
+    if (const auto p = parallelRiccatiFromString(parallel_riccati)) {
+      v.parallel_riccati = *p;
+    } else {
+      errors.push_back(fmt::format("{}: solver.parallel_riccati: '{}' is not auto, on or off", file,
+                                   parallel_riccati));
+    }
     s.number("rate_hz", v.rate_hz, 1.0, 1000.0);
     s.number("max_duty_cycle", v.max_duty_cycle, 0.1, 1.0);
     s.number("friction_coefficient", v.friction_coefficient, 0.01, 5.0);
@@ -678,6 +686,25 @@ std::optional<SolverMethod> solverMethodFromString(const std::string& name) {
   if (name == "box-fddp") return SolverMethod::kBoxFddp;
   if (name == "proxddp") return SolverMethod::kProxDdp;
   return std::nullopt;
+}
+
+std::optional<ParallelRiccatiSetting> parallelRiccatiFromString(const std::string& name) {
+  if (name == "auto") return ParallelRiccatiSetting::kAuto;
+  if (name == "on") return ParallelRiccatiSetting::kOn;
+  if (name == "off") return ParallelRiccatiSetting::kOff;
+  return std::nullopt;
+}
+
+const char* toString(ParallelRiccatiSetting setting) {
+  switch (setting) {
+    case ParallelRiccatiSetting::kAuto:
+      return "auto";
+    case ParallelRiccatiSetting::kOn:
+      return "on";
+    case ParallelRiccatiSetting::kOff:
+      return "off";
+  }
+  return "?";
 }
 
 const char* toString(SolverMethod method) {

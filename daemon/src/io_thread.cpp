@@ -154,6 +154,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   SolveStats solves;
   std::uint64_t solves_dropped_logged = 0;
   std::uint64_t rested_logged = 0;    // the solver's duty-cycle delays last logged
+  int parallel_riccati_logged = -1;   // the backward pass's mode in the last solve record
   std::uint64_t plans_published = 0;  // plan previews taken and published
   std::unique_ptr<TelemetryRecorder> recorder;
   if (!record_dir.empty()) {
@@ -221,6 +222,16 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
             "gap {:g}): not published, the next plan starts cold",
             r.seq, r.cost, r.gap_norm);
       }
+      if (r.parallel_riccati >= 0 && parallel_riccati_logged < 0 &&
+          config.solver.parallel_riccati == ParallelRiccatiSetting::kAuto &&
+          config.solver.threads > 1) {
+        spdlog::info(
+            "solver: parallel Riccati auto chose {} (backward pass median {:.0f} us on {} "
+            "threads, {:.0f} us serial)",
+            r.parallel_riccati == 1 ? "on" : "off", r.parallel_backward_us, config.solver.threads,
+            r.serial_backward_us);
+      }
+      parallel_riccati_logged = r.parallel_riccati;
       // The first, cold solves are slow anyway: a steady overrun shows in the hundreds.
       if (r.rested >= rested_logged + (rested_logged == 0 ? 100 : 1000)) {
         spdlog::warn(

@@ -159,6 +159,17 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const dynamics::Model> model, const Daemo
       break;
     }
   }
+  switch (config.solver.parallel_riccati) {
+    case ParallelRiccatiSetting::kAuto:
+      solver_->parallel_riccati = solver::ParallelRiccati::kAuto;
+      break;
+    case ParallelRiccatiSetting::kOn:
+      solver_->parallel_riccati = solver::ParallelRiccati::kOn;
+      break;
+    case ParallelRiccatiSetting::kOff:
+      solver_->parallel_riccati = solver::ParallelRiccati::kOff;
+      break;
+  }
   shifter_ = std::make_unique<solver::SolutionShifter>(problem_->state());
   const int nx = model_->nq + model_->nv, ndx = 2 * model_->nv, nu = model_->nj();
   previous_ = solver::TimedSolution(knots_, nx, ndx, nu);

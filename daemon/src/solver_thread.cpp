@@ -46,9 +46,11 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     shared.policy.solver_failure.store(true);
     return;
   }
-  spdlog::info("solver thread: {}, {} knots x {} s, {} iteration(s) per solve, {} thread(s)",
-               toString(config.solver.method), config.solver.knots, config.solver.dt,
-               config.solver.iterations, config.solver.threads);
+  spdlog::info(
+      "solver thread: {}, {} knots x {} s, {} iteration(s) per solve, {} thread(s), parallel "
+      "Riccati {}",
+      toString(config.solver.method), config.solver.knots, config.solver.dt,
+      config.solver.iterations, config.solver.threads, toString(config.solver.parallel_riccati));
 
   dds::CommandSnapshot command;
   bool active = false;
@@ -109,6 +111,13 @@ void runSolverThread(const DaemonConfig& config, std::shared_ptr<const dynamics:
     r.finite = st.finite;
     r.gains_valid = st.gains_valid;
     r.rested = rested;
+    const solver::SolverFDDP& solver = planner->solver();
+    const solver::ParallelRiccati choice = solver.parallelRiccatiChoice();
+    r.parallel_riccati = choice == solver::ParallelRiccati::kAuto ? -1
+                         : choice == solver::ParallelRiccati::kOn ? 1
+                                                                  : 0;
+    r.serial_backward_us = static_cast<float>(solver.serialBackwardMedian() * 1e6);
+    r.parallel_backward_us = static_cast<float>(solver.parallelBackwardMedian() * 1e6);
     shared.solves.push(r);
   }
 }

@@ -1,10 +1,10 @@
 #include "quadmpc/solver/shooting_problem.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "thread_team.hpp"
 
 namespace quadmpc::solver {
 
@@ -143,16 +143,16 @@ double ShootingProblem::evaluate(const std::vector<Eigen::VectorXd>& xs,
       knot(k);
     }
   } else {
-#pragma omp parallel num_threads(threads_)
-    {
-      // Each thread lends its own scratch to the knots it runs.
-      Scratch* scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())].get();
-#pragma omp for schedule(static)
-      for (int k = 0; k < T; ++k) {
-        running_data_[static_cast<std::size_t>(k)]->scratch = scratch;
-        knot(k);
-      }
-    }
+    detail::runTeam(
+        threads_, [](int) {},
+        [&](int id, int count) {
+          // Each thread lends its own scratch to its contiguous share of the knots.
+          Scratch* scratch = scratch_[static_cast<std::size_t>(id)].get();
+          for (int k = T * id / count; k < T * (id + 1) / count; ++k) {
+            running_data_[static_cast<std::size_t>(k)]->scratch = scratch;
+            knot(k);
+          }
+        });
   }
   terminal_data_->scratch = scratch_.front().get();
   const Eigen::VectorXd& xT = xs.back();

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
+#include "backward_team.hpp"
 #include "quadmpc/solver/dense_kernels.hpp"
 #include "scale_on_support.hpp"
 
@@ -67,7 +70,15 @@ SolverDDP::SolverDDP(std::shared_ptr<ShootingProblem> problem)
   Quu_factor_ = Eigen::MatrixXd::Zero(nu_max, nu_max);
   Kt_ = Eigen::MatrixXd::Zero(ndx, nu_max);
   dx_scaled_ = Eigen::VectorXd::Zero(ndx);
+  const int team = std::clamp(std::max(problem_->threads(), omp_get_num_procs()), 1,
+                              detail::kMaxBackwardThreads);
+  for (int p = 0; p < team; ++p) {
+    backward_scratch_.push_back(std::make_unique<detail::BackwardThreadScratch>(ndx, nu_max));
+  }
+  backward_barrier_ = std::make_unique<detail::SpinBarrier>();
 }
+
+SolverDDP::~SolverDDP() = default;
 
 bool SolverDDP::solve(const std::vector<Eigen::VectorXd>& init_xs,
                       const std::vector<Eigen::VectorXd>& init_us, int maxiter, bool is_feasible,
@@ -221,13 +232,27 @@ double SolverDDP::gapNorm() const {
 }
 
 bool SolverDDP::backwardPass() {
-  const int T = problem_->T();
-  const auto last = static_cast<std::size_t>(T);
+  const bool parallel = parallelBackwardActive();
+  const auto start = Clock::now();
+  const bool ok = parallel ? backwardPassParallel() : backwardPassSerial();
+  if (ok && parallel_riccati == ParallelRiccati::kAuto) {
+    recordBackwardTime(parallel, secondsSince(start));
+  }
+  return ok;
+}
+
+void SolverDDP::startBackwardPass() {
+  const auto last = static_cast<std::size_t>(problem_->T());
   const ActionDataAbstract& dT = problem_->terminalData();
   Vxx_[last] = dT.Lxx;
   Vx_[last] = dT.Lx;
   if (!std::isnan(xreg_)) Vxx_[last].diagonal().array() += xreg_;
   if (!is_feasible_) addGapTerm(last);
+}
+
+bool SolverDDP::backwardPassSerial() {
+  const int T = problem_->T();
+  startBackwardPass();
 
   for (int t = T - 1; t >= 0; --t) {
     const auto i = static_cast<std::size_t>(t);

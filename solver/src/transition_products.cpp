@@ -1,5 +1,6 @@
 #include "quadmpc/solver/transition_products.hpp"
 
+#include <algorithm>
 #include <type_traits>
 
 #include "column_sweeps.hpp"
@@ -145,8 +146,8 @@ QUADMPC_SOLVER_INLINE void accumulateBlock(const Operands& o, Index j) {
 // Q += [Fx Fu]ᵀ·V'·[Fx Fu] and q += [Fx Fu]ᵀ·V'x from the factors (notation above): the
 // set-up shared by all columns, then the target columns block by block.
 QUADMPC_SOLVER_CLONES
-void accumulateColumns(const Operands& o) {
-  const Index ndx = o.ndx, nv = o.nv, nb = o.nb, m = o.ndx + o.nu;
+void sweepTargetColumns(const Operands& o, Index first, Index end, bool gradient) {
+  const Index ndx = o.ndx, nv = o.nv, nb = o.nb;
   const double c = o.c, hq = o.hq, hv = o.hv;
 
   // V'·Jδ and V'·Jx differ from V' in their first nb columns only: V'(:, :nb)·Bδ and ·Bx (the
@@ -173,8 +174,8 @@ void accumulateColumns(const Operands& o) {
 
   // Blocks of kColumnBlock columns; they do not straddle the x/u boundary (ndx is even, so only
   // an odd nu leaves a single column).
-  for (Index j = 0; j < m;) {
-    const Index side_end = j < ndx ? ndx : m;
+  for (Index j = first; j < end;) {
+    const Index side_end = j < ndx ? std::min(ndx, end) : end;
     if (side_end - j >= kColumnBlock) {
       accumulateBlock<kColumnBlock>(o, j);
       j += kColumnBlock;
@@ -184,6 +185,7 @@ void accumulateColumns(const Operands& o) {
     }
   }
 
+  if (!gradient) return;
   // The same factors for the gradient: q += [Fx Fu]ᵀ·V'x.
   const double* vx = o.vx;
   double* q = o.qx;
@@ -213,6 +215,12 @@ void accumulateColumns(const Operands& o) {
 
 void TransitionProducts::accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx,
                                     const Eigen::VectorXd& Vx, QBlocks Q) {
+  accumulateColumns(f, Vxx, Vx, Q, 0, ndx_ + f.Au->cols(), true);
+}
+
+void TransitionProducts::accumulateColumns(const TransitionFactors& f, const Eigen::MatrixXd& Vxx,
+                                           const Eigen::VectorXd& Vx, QBlocks Q, Eigen::Index first,
+                                           Eigen::Index end, bool gradient) {
   const Operands o{ndx_,
                    nv_,
                    f.nb,
@@ -239,7 +247,7 @@ void TransitionProducts::accumulate(const TransitionFactors& f, const Eigen::Mat
                    z_.data(),
                    Q.x.data(),
                    Q.u.data()};
-  accumulateColumns(o);
+  sweepTargetColumns(o, first, end, gradient);
 }
 
 }  // namespace quadmpc::solver

@@ -418,5 +418,26 @@ TEST(DaemonConfig, SolverMethodAndConstraintOptionsAreValidated) {
             std::string::npos);
 }
 
+// solver.parallel_riccati (issue 17): auto by default, on and off, anything else refused.
+TEST(DaemonConfig, ParallelRiccatiIsAutoOnOrOff) {
+  const auto path = test::source_path("config/q12.yaml");
+  EXPECT_EQ(loadDaemonConfig(path).solver.parallel_riccati, ParallelRiccatiSetting::kAuto);
+  EXPECT_EQ(loadDaemonConfig(path, {}, {"solver.parallel_riccati=on"}).solver.parallel_riccati,
+            ParallelRiccatiSetting::kOn);
+  EXPECT_EQ(loadDaemonConfig(path, {}, {"solver.parallel_riccati=off"}).solver.parallel_riccati,
+            ParallelRiccatiSetting::kOff);
+  for (const char* bad : {"solver.parallel_riccati=yes", "solver.parallel_riccati=2"}) {
+    try {
+      loadDaemonConfig(path, {}, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const DaemonConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("solver.parallel_riccati: '"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not auto, on or off"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace quadmpc::daemon

@@ -5,7 +5,10 @@ quadmpc_add_gtest(solver_derivatives_test SOURCES derivatives_test.cpp LIBS quad
 quadmpc_add_gtest(solver_box_test SOURCES box_test.cpp LIBS quadmpc::solver)
 # Uses 2 OpenMP threads, but stays out of the "threading" label: libgomp is not built for
 # ThreadSanitizer, whose reports on OpenMP barriers are false positives.
-quadmpc_add_gtest(solver_parallel_test SOURCES parallel_test.cpp LIBS quadmpc::solver)
+quadmpc_add_gtest(solver_parallel_test SOURCES parallel_test.cpp LIBS quadmpc::solver
+  LABELS threading)
+quadmpc_add_gtest(solver_parallel_riccati_test SOURCES parallel_riccati_test.cpp
+  LIBS quadmpc::solver LABELS threading)
 quadmpc_add_gtest(solver_warm_start_test SOURCES warm_start_test.cpp LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_allocation_test SOURCES allocation_test.cpp LIBS quadmpc::solver)
 quadmpc_add_gtest(solver_fddp_step_test SOURCES fddp_step_test.cpp LIBS quadmpc::solver)

@@ -12,9 +12,11 @@ namespace {
 using quadmpc::test::AllocationScope;
 
 template <typename Solver>
-void expectAllocationFreeSolves(std::shared_ptr<ShootingProblem> problem, int threads) {
+void expectAllocationFreeSolves(std::shared_ptr<ShootingProblem> problem, int threads,
+                                ParallelRiccati riccati = ParallelRiccati::kOff) {
   problem->setThreads(threads);
   Solver solver(problem);
+  solver.parallel_riccati = riccati;
   std::mt19937 rng(21);
   std::vector<Eigen::VectorXd> xs(static_cast<std::size_t>(problem->T() + 1), problem->x0());
   std::vector<Eigen::VectorXd> us;
@@ -56,6 +58,15 @@ TEST(SolverAllocation, DdpAndFddpOnCostedEulerModels) {
 
 TEST(SolverAllocation, BoxFddpWithBounds) {
   for (int threads : {1, 2}) expectAllocationFreeSolves<SolverBoxFDDP>(boundedUnicycle(), threads);
+}
+
+TEST(SolverAllocation, TheParallelBackwardPassAndItsAutoMeasurement) {
+  // kAuto measures during the solves below (16 passes), then keeps one: neither allocates.
+  std::mt19937 rng(4);
+  for (const ParallelRiccati mode : {ParallelRiccati::kOn, ParallelRiccati::kAuto}) {
+    expectAllocationFreeSolves<SolverFDDP>(randomLQProblem(rng, 20, 6, 40), 2, mode);
+    expectAllocationFreeSolves<SolverBoxFDDP>(boundedUnicycle(), 2, mode);
+  }
 }
 
 TEST(SolverAllocation, WarmStartShiftAndCostUpdates) {

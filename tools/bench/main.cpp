@@ -7,6 +7,7 @@
 #include <exception>
 #include <vector>
 
+#include "core_exchange.hpp"
 #include "options.hpp"
 #include "quadmpc/dynamics/configuration.hpp"
 #include "quadmpc/dynamics/kinematics.hpp"
@@ -74,9 +75,18 @@ Stat stat(std::vector<double> ms) {
 
 std::unique_ptr<solver::SolverFDDP> makeSolver(const Options& o,
                                                std::shared_ptr<solver::ShootingProblem> problem) {
-  if (o.method == "box-fddp") return std::make_unique<solver::SolverBoxFDDP>(problem);
-  if (o.method == "proxddp") return std::make_unique<solver::SolverProxDDP>(problem);
-  return std::make_unique<solver::SolverFDDP>(problem);
+  std::unique_ptr<solver::SolverFDDP> solver;
+  if (o.method == "box-fddp") {
+    solver = std::make_unique<solver::SolverBoxFDDP>(problem);
+  } else if (o.method == "proxddp") {
+    solver = std::make_unique<solver::SolverProxDDP>(problem);
+  } else {
+    solver = std::make_unique<solver::SolverFDDP>(problem);
+  }
+  solver->parallel_riccati = o.parallel_riccati == "on"     ? solver::ParallelRiccati::kOn
+                             : o.parallel_riccati == "auto" ? solver::ParallelRiccati::kAuto
+                                                            : solver::ParallelRiccati::kOff;
+  return solver;
 }
 
 // The median and p90 of each sample, as the JSON object's members.
@@ -104,7 +114,8 @@ int runLq(const Options& o) {
   std::printf("{\n  \"mode\": \"lq\",\n  \"method\": \"%s\",\n", o.method.c_str());
   std::printf("  \"nx\": %d,\n  \"nu\": %d,\n  \"nc\": %d,\n  \"knots\": %d,\n", o.nx, o.nu, o.nc,
               o.knots);
-  std::printf("  \"threads\": %d,\n  \"repeats\": %d,\n", o.threads, o.repeats);
+  std::printf("  \"threads\": %d,\n  \"parallel_riccati\": \"%s\",\n  \"repeats\": %d,\n",
+              o.threads, o.parallel_riccati.c_str(), o.repeats);
   print("backward_ms", backward, false);
   print("forward_ms", forward, false);
   print("total_ms", total, true);
@@ -114,6 +125,11 @@ int runLq(const Options& o) {
 
 int run(const Options& o) {
   if (o.mode == "lq") return runLq(o);
+  if (o.mode == "exchange") {
+    std::printf("{\n  \"mode\": \"exchange\",\n  \"exchange_us\": %.3f\n}\n",
+                coreExchangeMicroseconds(std::max(o.repeats, 1000)));
+    return 0;
+  }
   auto model = std::make_shared<const dynamics::Model>(dynamics::buildModelFromUrdf(o.urdf));
   const Eigen::VectorXd x0 = standingState(*model, o);
   std::shared_ptr<solver::ShootingProblem> problem;
@@ -170,6 +186,7 @@ int run(const Options& o) {
               o.constrained ? "true" : "false");
   std::printf("  \"knots\": %d,\n  \"nx\": %d,\n  \"ndx\": %d,\n  \"nu\": %d,\n", problem->T() + 1,
               problem->nx(), problem->ndx(), problem->nuMax());
+  std::printf("  \"parallel_riccati\": \"%s\",\n", o.parallel_riccati.c_str());
   std::printf("  \"threads\": %d,\n  \"iters\": %d,\n  \"repeats\": %d,\n", o.threads, o.iters,
               o.repeats);
   std::printf("  \"transitions\": \"%s\",\n", o.dense_transitions ? "dense" : "factored");

@@ -40,12 +40,15 @@ const char* usage() {
          "                     [--gait walk|trot] [--knots-per-step N] [--dt S] [--threads N]\n"
          "                     [--iters N] [--repeats N] [--vx M/S] [--posture HIP,THIGH,CALF]\n"
          "                     [--dense-transitions] [--method fddp|box-fddp|proxddp]\n"
-         "                     [--constrained]\n"
+         "                     [--constrained] [--parallel-riccati off|on|auto]\n"
          "       quadmpc-bench lq [--nx N] [--nu N] [--nc N] [--knots N] [--threads N]\n"
          "                     [--repeats N] [--seed N] [--method fddp|proxddp]\n"
+         "                     [--parallel-riccati off|on|auto]\n"
+         "       quadmpc-bench exchange [--repeats N]\n"
          "Prints per-iteration, calc, calcDiff, backward and forward times (median, p90) as "
          "JSON; lq: one backward and forward pass of the constrained LQ (backward_ms, "
-         "forward_ms, total_ms).\n";
+         "forward_ms, total_ms); exchange: the median time two cores take to swap halves of a "
+         "36 x 36 matrix (exchange_us), what the parallel backward pass pays per knot.\n";
 }
 
 Options parseOptions(int argc, char** argv) {
@@ -58,7 +61,7 @@ Options parseOptions(int argc, char** argv) {
     };
     if (arg == "-h" || arg == "--help") {
       o.help = true;
-    } else if (arg == "crocoddyl-walk" || arg == "gait" || arg == "lq") {
+    } else if (arg == "crocoddyl-walk" || arg == "gait" || arg == "lq" || arg == "exchange") {
       o.mode = arg;
     } else if (arg == "--method") {
       o.method = value();
@@ -99,6 +102,13 @@ Options parseOptions(int argc, char** argv) {
     } else if (arg == "--dt") {
       o.dt = toDouble(arg, value());
       if (!(o.dt > 0.0)) throw std::invalid_argument("--dt: must be > 0");
+    } else if (arg == "--parallel-riccati") {
+      o.parallel_riccati = value();
+      if (o.parallel_riccati != "off" && o.parallel_riccati != "on" &&
+          o.parallel_riccati != "auto") {
+        throw std::invalid_argument("--parallel-riccati: expected off, on or auto, got " +
+                                    o.parallel_riccati);
+      }
     } else if (arg == "--threads") {
       o.threads = toPositiveInt(arg, value());
     } else if (arg == "--iters") {
@@ -113,7 +123,7 @@ Options parseOptions(int argc, char** argv) {
       throw std::invalid_argument("unknown argument: " + arg);
     }
   }
-  if (!o.help && o.mode != "lq" && o.urdf.empty()) {
+  if (!o.help && o.mode != "lq" && o.mode != "exchange" && o.urdf.empty()) {
     throw std::invalid_argument("--urdf FILE is required");
   }
   return o;

@@ -21,6 +21,8 @@ struct Options {
   int knots_per_step = 25;
   double dt = 0.01;
   int threads = 1;
+  // The backward pass on the threads (SolverDDP::parallel_riccati): off | on | auto.
+  std::string parallel_riccati = "off";
   int iters = 1;                   // FDDP iterations per timed solve
   int repeats = 50;                // timed solves
   double vx = 0.2;                 // gait mode: commanded forward speed

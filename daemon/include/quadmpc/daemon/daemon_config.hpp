@@ -181,6 +181,12 @@ enum class SolverMethod { kFddp, kBoxFddp, kProxDdp };
 std::optional<SolverMethod> solverMethodFromString(const std::string& name);
 const char* toString(SolverMethod method);
 
+// Whether the backward pass runs on solver.threads (solver.parallel_riccati): auto times both
+// ways during the first solves and keeps the faster.
+enum class ParallelRiccatiSetting { kAuto, kOn, kOff };
+std::optional<ParallelRiccatiSetting> parallelRiccatiFromString(const std::string& name);
+const char* toString(ParallelRiccatiSetting setting);
+
 // solver.constraints: the conditions the locomotion problem states as constraints. ProxDDP
 // enforces them; FDDP and Box-FDDP see them as penalties (the friction cone and joint position
 // limits always, with weights.friction_cone and a fixed 1e4; the others only when switched on).
@@ -216,6 +222,7 @@ struct SolverConfig {
   double dt = 0.01;
   int iterations = 1;
   int threads = 1;
+  ParallelRiccatiSetting parallel_riccati = ParallelRiccatiSetting::kAuto;
   // Solves per second, on absolute deadlines. A solver that ran flat out at SCHED_FIFO would
   // starve everything else on its core and be throttled by the kernel's RT bandwidth limit
   // (sched_rt_runtime_us: stalls of ~50 ms once a second).

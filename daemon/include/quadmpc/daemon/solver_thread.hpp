@@ -26,6 +26,10 @@ struct SolveRecord {
   bool finite = true;
   bool gains_valid = true;   // the backward pass factorized (PlanStats::gains_valid)
   std::uint64_t rested = 0;  // solves so far that the duty-cycle limit delayed
+  // The backward pass: -1 while solver.parallel_riccati auto still measures, 0 serial,
+  // 1 parallel; with the two medians auto compared (µs, 0 before).
+  std::int8_t parallel_riccati = 0;
+  float serial_backward_us = 0, parallel_backward_us = 0;
 };
 using SolveRing = SpscRing<SolveRecord, 1024>;
 

@@ -16,6 +16,16 @@
 
 namespace quadmpc::solver {
 
+namespace detail {
+class SpinBarrier;
+struct BackwardThreadScratch;
+inline constexpr int kMaxBackwardThreads = 32;
+}  // namespace detail
+
+// Whether the backward pass runs on the problem's threads (ShootingProblem::setThreads), each
+// knot's Riccati step split by columns among them (solver_ddp_parallel_backward.cpp).
+enum class ParallelRiccati { kOff, kOn, kAuto };
+
 // Wall time spent in each phase during the last solve, in seconds.
 struct SolverTimings {
   double calc = 0.0;       // problem calc of the initial guess
@@ -35,7 +45,7 @@ enum class StopReason {
 class SolverDDP {
  public:
   explicit SolverDDP(std::shared_ptr<ShootingProblem> problem);
-  virtual ~SolverDDP() = default;
+  virtual ~SolverDDP();
   SolverDDP(const SolverDDP&) = delete;
   SolverDDP& operator=(const SolverDDP&) = delete;
 
@@ -100,6 +110,22 @@ class SolverDDP {
   // on, a solve asks the problem for the factors alone (ShootingProblem::setDenseTransitions):
   // the knots' dense Fx, Fu are then not formed where factors describe them.
   bool use_transition_factors = true;
+  // The parallel backward pass: the same gains and value function as the serial one (bit for
+  // bit on factored Jacobians, to rounding on dense ones). kAuto, when the problem has several
+  // threads and ndx ≥ auto_parallel_min_ndx, times the first passes both ways and keeps the
+  // faster: whether splitting a knot across cores pays depends on how fast the cores exchange a
+  // cache line, which differs between machines (and between a VM's placements). The team is at
+  // most the problem's threads and the processors this solver was built on (its work space is
+  // sized then).
+  ParallelRiccati parallel_riccati = ParallelRiccati::kOff;
+  int auto_parallel_min_ndx = 16;
+  // Whether the next backward pass runs in parallel.
+  bool parallelBackwardActive() const;
+  // kAuto's outcome: kOn or kOff once measured, kAuto while measuring (or when off by setting).
+  ParallelRiccati parallelRiccatiChoice() const;
+  // The medians kAuto compared, in seconds (0 until measured).
+  double serialBackwardMedian() const;
+  double parallelBackwardMedian() const;
 
  protected:
   // One direction + line search; sets steplength_ and returns true when a step was accepted.
@@ -126,6 +152,11 @@ class SolverDDP {
   bool tryStep(double alpha, double& dV);
   void acceptTrial(bool feasible);
   bool backwardPass();
+  bool backwardPassSerial();
+  // The value function at the terminal knot, where both passes start.
+  void startBackwardPass();
+  bool backwardPassParallel();
+  void recordBackwardTime(bool parallel, double seconds);
   // The local model of knot t where the backward pass reads it: Qxx (lower triangle) into
   // Vxx_[t], Qx into Vx_[t], and Qxu_[t], Quu_[t] (lower triangle), Qu_[t].
   void computeQ(int t, const Eigen::MatrixXd& Vxx_next, const Eigen::VectorXd& Vx_next);
@@ -157,6 +188,19 @@ class SolverDDP {
   Eigen::VectorXd Quuk_scratch_;
   TransitionProducts transition_products_;  // the same products from factored Jacobians
   Eigen::VectorXd dx_scaled_;               // scratch for (α − 1)·f̄
+  // The parallel backward pass's threads: their work spaces and their meeting point.
+  std::vector<std::unique_ptr<detail::BackwardThreadScratch>> backward_scratch_;
+  std::unique_ptr<detail::SpinBarrier> backward_barrier_;
+  // ParallelRiccati::kAuto's measurement: the first passes alternate between the serial and the
+  // parallel pass, then the faster (by median) is kept.
+  struct RiccatiTrial {
+    static constexpr int kPasses = 8;  // of each kind
+    double serial[kPasses] = {};
+    double parallel[kPasses] = {};
+    int serial_count = 0;
+    int parallel_count = 0;
+    int choice = -1;  // -1: measuring, 0: serial, 1: parallel
+  } riccati_trial_;
 
   double cost_ = 0.0;
   double cost_try_ = 0.0;

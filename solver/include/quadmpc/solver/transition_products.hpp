@@ -31,6 +31,13 @@ class TransitionProducts {
   // strict upper triangles are left untouched), all of Q.xu. Allocation-free.
   void accumulate(const TransitionFactors& f, const Eigen::MatrixXd& Vxx, const Eigen::VectorXd& Vx,
                   QBlocks Q);
+  // The same for the target columns [first, end) of [Q.xx Q.xu; · Q.uu] (x columns, then u
+  // columns), and q only when `gradient`: what one thread of the parallel backward pass forms
+  // (each thread with its own TransitionProducts). Columns are formed exactly as accumulate()
+  // forms them when `first` is even.
+  void accumulateColumns(const TransitionFactors& f, const Eigen::MatrixXd& Vxx,
+                         const Eigen::VectorXd& Vx, QBlocks Q, Eigen::Index first, Eigen::Index end,
+                         bool gradient);
 
  private:
   int ndx_;
