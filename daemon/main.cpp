@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
@@ -54,6 +55,11 @@ void onSignal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before the first OpenMP region: the solver's idle team members sleep instead of spinning
+  // (libgomp spins for a while by default). They run at the solver's SCHED_FIFO priority, so a
+  // spinning one would hold off the I/O thread on its CPU; the parallel backward pass spins on
+  // its own barriers only while it works. An operator's own setting is kept.
+  ::setenv("OMP_WAIT_POLICY", "passive", 0);
   std::string config_path, log_level = "info";
   bool check = false, replay = false;
   std::vector<std::string> bus_overrides, settings;

@@ -423,6 +423,15 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
     s.number("dt", v.dt, 1e-3, 0.1);
     s.integer("iterations", v.iterations, 1, 100);
     s.integer("threads", v.threads, 1, 64);
+    // The solver's OpenMP team inherits its thread's CPU pin (and SCHED_FIFO priority): pinned
+    // to one CPU, a team of two shares one core, and the q12 demo's solves took 41 ms instead of
+    // 4 and the robot fell.
+    if (v.threads > 1 && c.threads.solver.cpu >= 0) {
+      errors.push_back(fmt::format(
+          "{}: solver.threads is {} but threads.solver.cpu pins the solver, and with it its "
+          "whole OpenMP team, to CPU {}: set threads.solver.cpu: -1 (or solver.threads: 1)",
+          file, v.threads, c.threads.solver.cpu));
+    }
     std::string parallel_riccati = toString(v.parallel_riccati);
     s.text("parallel_riccati", parallel_riccati);
     if (const auto p = parallelRiccatiFromString(parallel_riccati)) {

@@ -421,6 +421,18 @@ TEST(DaemonConfig, SolverMethodAndConstraintOptionsAreValidated) {
 // solver.parallel_riccati (issue 17): auto by default, on and off, anything else refused.
 TEST(DaemonConfig, ParallelRiccatiIsAutoOnOrOff) {
   const auto path = test::source_path("config/q12.yaml");
+  // A team of solver threads needs more than the one CPU the shipped configs pin the solver to.
+  try {
+    loadDaemonConfig(path, {}, {"solver.threads=2"});
+    ADD_FAILURE() << "solver.threads 2 on a solver pinned to one CPU was accepted";
+  } catch (const DaemonConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("solver.threads is 2 but threads.solver.cpu pins the "
+                                         "solver, and with it its whole OpenMP team, to CPU 1"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(loadDaemonConfig(path, {}, {"solver.threads=2", "threads.solver.cpu=-1"}).solver.threads,
+            2);
   EXPECT_EQ(loadDaemonConfig(path).solver.parallel_riccati, ParallelRiccatiSetting::kAuto);
   EXPECT_EQ(loadDaemonConfig(path, {}, {"solver.parallel_riccati=on"}).solver.parallel_riccati,
             ParallelRiccatiSetting::kOn);
