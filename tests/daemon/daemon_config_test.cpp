@@ -431,8 +431,8 @@ TEST(DaemonConfig, ParallelRiccatiIsAutoOnOrOff) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(loadDaemonConfig(path, {}, {"solver.threads=2", "threads.solver.cpu=-1"}).solver.threads,
-            2);
+  EXPECT_EQ(
+      loadDaemonConfig(path, {}, {"solver.threads=2", "threads.solver.cpu=-1"}).solver.threads, 2);
   EXPECT_EQ(loadDaemonConfig(path).solver.parallel_riccati, ParallelRiccatiSetting::kAuto);
   EXPECT_EQ(loadDaemonConfig(path, {}, {"solver.parallel_riccati=on"}).solver.parallel_riccati,
             ParallelRiccatiSetting::kOn);

@@ -280,3 +280,34 @@ TEST(LockstepSummary, NeverStandingLeavesTheAfterStandUpFiguresNull) {
 
 }  // namespace
 }  // namespace quadmpc::lockstep
+
+namespace quadmpc::lockstep {
+namespace {
+
+// solver.threads 2 with the parallel backward pass (issue 17), on simulated time: the same
+// closed loop as one thread, sample for sample (the calc split by knots and the Riccati split by
+// columns each give the serial numbers bit for bit on the MPC's factored Jacobians).
+TEST(LockstepClosedLoop, TwoSolverThreadsTrotExactlyAsOne) {
+  Options serial = options(8.0);
+  serial.events.push_back(locomote(3.0, 0.5, 0.0));
+  Options parallel = serial;
+  parallel.udp_port_base += 2000;
+  parallel.settings.push_back("solver.threads=2");
+  parallel.settings.push_back("threads.solver.cpu=-1");
+  parallel.settings.push_back("solver.parallel_riccati=on");
+  const Result a = run(serial);
+  const Result b = run(parallel);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  double largest = 0.0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    largest = std::max(largest, (a.samples[k].position - b.samples[k].position).norm());
+  }
+  std::printf("2 solver threads vs 1: largest base position difference %.3g m\n", largest);
+  EXPECT_EQ(largest, 0.0);
+  const Window w = window(b, 5.0, 8.0, SafetyState::Locomote);
+  EXPECT_TRUE(w.all_in_state) << transitions(b);
+  EXPECT_LT(std::abs(w.vx - 0.5), 0.1);
+}
+
+}  // namespace
+}  // namespace quadmpc::lockstep
