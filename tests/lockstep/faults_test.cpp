@@ -59,6 +59,23 @@ double dampedAt(const Result& r, std::string* why) {
   return -1.0;
 }
 
+Event faultEvent(Event::Kind kind, double duration) {
+  Event e;
+  e.kind = kind;
+  e.duration = duration;
+  return e;
+}
+
+// The trot after the fault: printed, and checked to stay in LOCOMOTE at the commanded speed.
+void expectRodeThrough(const Result& r, const char* fault) {
+  const Window after = window(r, kFaultAt, 8.0, SafetyState::Locomote);
+  std::printf("%s: %s, forward %.3f m/s after it\n", fault,
+              after.all_in_state ? "rode through" : "left LOCOMOTE", after.vx);
+  EXPECT_TRUE(after.all_in_state) << transitions(r);
+  EXPECT_LT(std::abs(after.vx - 0.5), 0.1);
+  EXPECT_GT(after.z_min, 0.2);
+}
+
 TEST(ImuFaults, ATwentyMillisecondDropoutIsRiddenThrough) {
   const Result r = run(trotWithImuFault(Event::Imu::Dropout, 0.020));
   const Window after = window(r, kFaultAt, 8.0, SafetyState::Locomote);
@@ -121,20 +138,13 @@ namespace quadmpc::lockstep {
 namespace {
 
 Options trotWithCanLoss(double probability, double duration = 0.0) {
-  Event loss;
-  loss.kind = Event::Kind::CanLoss;
+  Event loss = faultEvent(Event::Kind::CanLoss, duration);
   loss.loss = probability;
-  loss.duration = duration;
   return trotWith(loss);
 }
 
 TEST(CanFaults, OnePercentFrameLossIsRiddenThrough) {
-  const Result r = run(trotWithCanLoss(0.01));
-  const Window after = window(r, kFaultAt, 8.0, SafetyState::Locomote);
-  std::printf("CAN loss 1 %%: %s, forward %.3f m/s\n",
-              after.all_in_state ? "rode through" : "left LOCOMOTE", after.vx);
-  EXPECT_TRUE(after.all_in_state) << transitions(r);
-  EXPECT_LT(std::abs(after.vx - 0.5), 0.1);
+  expectRodeThrough(run(trotWithCanLoss(0.01)), "CAN loss 1 %");
 }
 
 TEST(CanFaults, FivePercentFrameLossIsRiddenThrough) {
@@ -200,6 +210,40 @@ TEST(CanFaults, AMotorRebootDampsAndTheDaemonStaysDampedAfterIt) {
   EXPECT_NE(why.find("motor 4 silent"), std::string::npos) << why;
   // Back for 2.9 s by the end of the run, and still damped.
   EXPECT_TRUE(window(r, kFaultAt + 0.2, 8.0, SafetyState::Damping).all_in_state) << transitions(r);
+}
+
+}  // namespace
+}  // namespace quadmpc::lockstep
+
+namespace quadmpc::lockstep {
+namespace {
+
+// Host faults (issue 18): the solver starved (another process on its core, or hung) while the
+// control loop goes on. The control loop follows the policy it has, along its trajectory with
+// its gains, until the policy is older than safety.max_policy_age_s (50 ms shipped).
+Options trotWithSolverStall(double duration) {
+  return trotWith(faultEvent(Event::Kind::SolverStall, duration));
+}
+
+TEST(HostFaults, ASolverStarvedForTwentyMillisecondsIsRiddenThrough) {
+  // The policy is then at most 20 ms + a solve period (10 ms) + its latency (4 ms) old.
+  expectRodeThrough(run(trotWithSolverStall(0.020)), "solver starved 20 ms");
+}
+
+TEST(HostFaults, ASolverStarvedForTwoHundredMillisecondsDampsOnTheStalePolicy) {
+  const Result r = run(trotWithSolverStall(0.200));
+  std::string why;
+  const double at = dampedAt(r, &why);
+  std::printf("solver starved 200 ms: DAMPING after %.1f ms (%s)\n", (at - kFaultAt) * 1e3,
+              why.c_str());
+  ASSERT_GE(at, kFaultAt) << transitions(r);
+  // The last policy was published up to a solve period plus its latency before the stall, so
+  // it goes stale 50 ms after it was planned: 36–51 ms into the stall.
+  EXPECT_GE(at - kFaultAt, 0.050 - 0.014 - 1e-9);
+  EXPECT_LE(at - kFaultAt, 0.051 + 1e-9);
+  EXPECT_NE(why.find("stale policy"), std::string::npos) << why;
+  // Damping holds after the solver is back: the MPC does not take over again by itself.
+  EXPECT_EQ(r.samples.back().state, static_cast<int>(SafetyState::Damping)) << transitions(r);
 }
 
 }  // namespace

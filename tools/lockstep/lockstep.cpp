@@ -185,7 +185,8 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   double push_until = -1.0;
   const Event* imu_fault = nullptr;  // the IMU fault in force, if any
   double imu_fault_until = 0.0;
-  double loss_until = -1.0;  // when a CanLoss event's loss ends (-1: none pending)
+  double loss_until = -1.0;            // when a CanLoss event's loss ends (-1: none pending)
+  double solver_stalled_until = -1.0;  // a SolverStall event's end
   int rebooting_motor = -1;  // a SilenceMotor event's motor that answers again at reboot_at
   double reboot_at = 0.0;
   daemon::ImuSample last_imu;  // the newest reading sent (a frozen IMU repeats it)
@@ -236,6 +237,9 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
         case Event::Kind::ImuFault:
           imu_fault = &e;
           imu_fault_until = t + e.duration;
+          break;
+        case Event::Kind::SolverStall:
+          solver_stalled_until = t + e.duration;
           break;
         case Event::Kind::CanLoss:
           for (std::size_t b = 0; b < simulation.bus_count(); ++b) {
@@ -312,7 +316,8 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     shared->telemetry.drain([](const daemon::TelemetryRecord&) {});
 
     // The solver, on simulated time.
-    if (publish_at >= 0 && k >= publish_at) {  // (a blackout may have passed the tick)
+    const bool solver_stalled = t < solver_stalled_until;
+    if (publish_at >= 0 && k >= publish_at && !solver_stalled) {  // (a blackout may have passed)
       shared->policy.handoff.publish();
       publish_at = -1;
     }
@@ -320,7 +325,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     const bool active = estimate && daemon::plannerActive(estimate->safety_state);
     if (!active && planner_active) planner.reset();
     planner_active = active;
-    if (active && publish_at < 0 && k % options.solve_every == 0) {
+    if (active && publish_at < 0 && !solver_stalled && k % options.solve_every == 0) {
       daemon::Policy& slot = shared->policy.handoff.writeSlot();
       const bool ok = planner.plan(*estimate, command, slot);
       result.solve_s.push_back(planner.stats().solve_s);

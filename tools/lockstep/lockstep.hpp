@@ -27,7 +27,9 @@ namespace quadmpc::lockstep {
 
 // A scripted change at time t (simulated seconds).
 struct Event {
-  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault, CanLoss };
+  // SolverStall: for `duration` the solver neither plans nor publishes (starved by another
+  // process on its core, or hung), while the control loop goes on with the policy it has.
+  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault, CanLoss, SolverStall };
   // ImuFault: for `duration`, the IMU sends nothing (Dropout), repeats its last reading exactly
   // (Freeze: a hung driver), or adds `spike` to its gyro, rad/s, and 10 × spike to its
   // accelerometer, m/s² (Spike).
