@@ -206,6 +206,11 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       have_record = true;
       if (recorder) recorder->tick(r);
     });
+    if (recorder && recorder->failed()) {
+      spdlog::error("recording stopped: {} (the files keep what was written before)",
+                    recorder->failure());
+      recorder.reset();
+    }
     if (shared.telemetry.dropped() > dropped_logged) {
       spdlog::warn("telemetry ring: {} records dropped",
                    shared.telemetry.dropped() - dropped_logged);
@@ -332,7 +337,10 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
     }
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
-  if (recorder) recorder->flush();
+  if (recorder) {
+    recorder->flush();
+    if (recorder->failed()) spdlog::error("recording: {}", recorder->failure());
+  }
   // A last status with the final state (motors disabled) for whoever listens.
   if (const ControlSnapshot* c = shared.control_status.read()) control = *c;
   report.stamp_ns = dds::monotonic_now_ns();

@@ -1,6 +1,8 @@
 #include "quadmpc/daemon/telemetry_recorder.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -24,7 +26,7 @@ std::string seconds(std::int64_t t_ns) {
 
 }  // namespace
 
-TelemetryRecorder::TelemetryRecorder(const std::string& directory) {
+TelemetryRecorder::TelemetryRecorder(const std::string& directory) : directory_(directory) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) throw std::runtime_error("cannot create " + directory + ": " + ec.message());
@@ -37,7 +39,16 @@ TelemetryRecorder::TelemetryRecorder(const std::string& directory) {
                     "t,seq,solve_ms,cost,gap_norm,vx_cmd,vy_cmd,yaw_rate_cmd,gait,contacts,warm");
 }
 
+void TelemetryRecorder::check(const std::ofstream& out, const char* name) {
+  if (out || failed()) return;
+  // libstdc++'s file buffer leaves the failed write(2)'s errno in place.
+  const int err = errno;
+  failure_ = directory_ + "/" + name + ": " + (err != 0 ? std::strerror(err) : "write failed");
+}
+
 void TelemetryRecorder::tick(const TelemetryRecord& r) {
+  if (failed()) return;
+  errno = 0;
   control_ << seconds(r.t_ns) << ',' << r.lateness_ns * 1e-3 << ',' << int{r.safety_state} << ','
            << int{r.contacts} << ',' << r.policy_seq << ',' << r.evaluator_flags;
   for (float x : r.base_position) control_ << ',' << x;
@@ -45,17 +56,25 @@ void TelemetryRecorder::tick(const TelemetryRecord& r) {
   for (float x : r.base_orientation) control_ << ',' << x;
   for (float x : r.q) control_ << ',' << x;
   control_ << '\n';
+  check(control_, "control.csv");
 }
 
 void TelemetryRecorder::solve(const SolveRecord& r) {
+  if (failed()) return;
+  errno = 0;
   solves_ << seconds(r.t_ns) << ',' << r.seq << ',' << r.solve_ns * 1e-6 << ',' << r.cost << ','
           << r.gap_norm << ',' << r.vx_cmd << ',' << r.vy_cmd << ',' << r.yaw_rate_cmd << ','
           << int{r.gait} << ',' << int{r.contacts} << ',' << int{r.warm} << '\n';
+  check(solves_, "solves.csv");
 }
 
 void TelemetryRecorder::flush() {
+  if (failed()) return;
+  errno = 0;
   control_.flush();
+  check(control_, "control.csv");
   solves_.flush();
+  check(solves_, "solves.csv");
 }
 
 }  // namespace quadmpc::daemon

@@ -9,6 +9,8 @@ quadmpc_add_gtest(daemon_safety_machine_test SOURCES safety_machine_test.cpp
   LIBS quadmpc_daemon_core)
 quadmpc_add_gtest(daemon_telemetry_ring_test SOURCES telemetry_ring_test.cpp
   LIBS quadmpc_daemon_core LABELS threading TIMEOUT 60)
+quadmpc_add_gtest(daemon_telemetry_recorder_test SOURCES telemetry_recorder_test.cpp
+  LIBS quadmpc_daemon_app)
 quadmpc_add_gtest(daemon_gait_scheduler_test SOURCES gait_scheduler_test.cpp
   LIBS quadmpc_daemon_core)
 quadmpc_add_gtest(daemon_gait_planning_test SOURCES gait_planning_test.cpp
@@ -57,6 +59,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
     LABELS sim sim-gait DEFINITIONS QUADMPC_SIM_GAIT_TESTS)
   # lynx and bison (the configs quadmpc-setup wrote): stand, trot at 0.25·sqrt(g·h), sit, exit.
   quadmpc_add_daemon_sim_test(daemon_sim_robots_test SOURCES daemon_sim_robots_test.cpp
+    LABELS sim)
+  # A full disk under --record (issue 18).
+  quadmpc_add_daemon_sim_test(daemon_sim_full_disk_test SOURCES daemon_sim_full_disk_test.cpp
     LABELS sim)
   # ProxDDP as the MPC on a slippery floor (issue 16).
   quadmpc_add_daemon_sim_test(daemon_sim_proxddp_test SOURCES daemon_sim_proxddp_test.cpp

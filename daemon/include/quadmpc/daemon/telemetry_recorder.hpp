@@ -19,8 +19,18 @@ class TelemetryRecorder {
   void solve(const SolveRecord& r);
   void flush();
 
+  // A write that did not reach its file (a full disk, an I/O error) stops the recording: the
+  // files keep what was written before, nothing after, and failure() says which file and why,
+  // for the one log line the I/O thread gives it. The robot is not affected.
+  bool failed() const { return !failure_.empty(); }
+  const std::string& failure() const { return failure_; }
+
  private:
+  void check(const std::ofstream& out, const char* name);
+
+  std::string directory_;
   std::ofstream control_, solves_;
+  std::string failure_;
 };
 
 }  // namespace quadmpc::daemon
