@@ -60,6 +60,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # lynx and bison (the configs quadmpc-setup wrote): stand, trot at 0.25·sqrt(g·h), sit, exit.
   quadmpc_add_daemon_sim_test(daemon_sim_robots_test SOURCES daemon_sim_robots_test.cpp
     LABELS sim)
+  # The daemon's process stopped and continued (issue 18).
+  quadmpc_add_daemon_sim_test(daemon_sim_sigstop_test SOURCES daemon_sim_sigstop_test.cpp
+    LABELS sim)
   # A full disk under --record (issue 18).
   quadmpc_add_daemon_sim_test(daemon_sim_full_disk_test SOURCES daemon_sim_full_disk_test.cpp
     LABELS sim)

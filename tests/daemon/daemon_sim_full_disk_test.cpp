@@ -28,9 +28,10 @@ TEST_F(DaemonWithSimFullDisk, AFullDiskStopsTheRecordingNotTheRobot) {
   const auto s = means(stand);
   const std::string log = daemon->output();
   const auto at = log.find("recording stopped: ");
-  std::printf("full disk: %s; standing at %.3f..%.3f m\n",
-              at == std::string::npos ? "not reported" : log.substr(at, log.find('\n', at) - at).c_str(),
-              s.z_min, s.z_max);
+  std::printf(
+      "full disk: %s; standing at %.3f..%.3f m\n",
+      at == std::string::npos ? "not reported" : log.substr(at, log.find('\n', at) - at).c_str(),
+      s.z_min, s.z_max);
   EXPECT_NE(at, std::string::npos) << log;
   EXPECT_NE(log.find("control.csv: No space left on device"), std::string::npos) << log;
   EXPECT_EQ(log.find("recording stopped: ", at + 1), std::string::npos) << "logged more than once";

@@ -16,8 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDirectory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("quadmpc-recorder-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("quadmpc-recorder-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
