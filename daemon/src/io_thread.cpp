@@ -8,6 +8,7 @@
 #include <cmath>
 #include <thread>
 
+#include "quadmpc/daemon/config_file_watch.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
 #include "quadmpc/daemon/telemetry_recorder.hpp"
 #include "quadmpc/daemon/viewer_publisher.hpp"
@@ -162,7 +163,13 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
     spdlog::info("recording telemetry to {}/control.csv and solves.csv", record_dir);
   }
 
+  ConfigFileWatch config_watch(config.path);
+  auto next_config_check = std::chrono::steady_clock::now();
   while (!shared.stopped.load()) {
+    if (std::chrono::steady_clock::now() >= next_config_check) {
+      next_config_check += std::chrono::seconds(1);
+      if (const std::string m = config_watch.poll(); !m.empty()) spdlog::warn("config: {}", m);
+    }
     const std::int64_t now = dds::monotonic_now_ns();
     commands.poll(now);
     if (filter.snapshot().sequence != seen_sequence) {

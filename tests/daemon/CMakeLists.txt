@@ -11,6 +11,8 @@ quadmpc_add_gtest(daemon_telemetry_ring_test SOURCES telemetry_ring_test.cpp
   LIBS quadmpc_daemon_core LABELS threading TIMEOUT 60)
 quadmpc_add_gtest(daemon_telemetry_recorder_test SOURCES telemetry_recorder_test.cpp
   LIBS quadmpc_daemon_app)
+quadmpc_add_gtest(daemon_config_file_watch_test SOURCES config_file_watch_test.cpp
+  LIBS quadmpc_daemon_app)
 quadmpc_add_gtest(daemon_gait_scheduler_test SOURCES gait_scheduler_test.cpp
   LIBS quadmpc_daemon_core)
 quadmpc_add_gtest(daemon_gait_planning_test SOURCES gait_planning_test.cpp
@@ -63,6 +65,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # The daemon's process stopped and continued (issue 18).
   quadmpc_add_daemon_sim_test(daemon_sim_sigstop_test SOURCES daemon_sim_sigstop_test.cpp
     LABELS sim)
+  # The config file edited while the daemon runs (issue 18).
+  quadmpc_add_daemon_sim_test(daemon_sim_config_change_test
+    SOURCES daemon_sim_config_change_test.cpp LABELS sim)
   # A full disk under --record (issue 18).
   quadmpc_add_daemon_sim_test(daemon_sim_full_disk_test SOURCES daemon_sim_full_disk_test.cpp
     LABELS sim)
