@@ -25,9 +25,9 @@ TEST_F(DaemonWithSimConfigEdit, AnEditedConfigIsReportedAndNotApplied) {
   ASSERT_FALSE(left_mode_) << "mode " << int{mode_} << ": " << reasons_ << logs(*sim, *daemon);
   const std::string log = daemon->output();
   const auto at = log.find("config: ");
-  std::printf("config edited: %s\n",
-              at == std::string::npos ? "not reported"
-                                      : log.substr(at, log.find('\n', at) - at).c_str());
+  std::printf("config edited: %s\n", at == std::string::npos
+                                         ? "not reported"
+                                         : log.substr(at, log.find('\n', at) - at).c_str());
   EXPECT_NE(log.find(config() + " changed after start-up"), std::string::npos) << log;
   EXPECT_GT(means(stand).z_min, 0.9 * standing_height_);
   daemon->signal(SIGTERM);
