@@ -60,14 +60,13 @@ void scaleOnSupport(double scale, const DerivativeSupport& support, const Source
   written = support;
 }
 
-// The five targets ← src (zero outside support), reading src inside the support only. Lxx is
-// written column by column in one pass (a copied head and zeros, or zeros and the diagonal).
-template <typename Source>
-void copyOnSupport(const DerivativeSupport& support, const Source& src, Eigen::VectorXd& Lx,
-                   Eigen::VectorXd& Lu, Eigen::MatrixXd& Lxx, Eigen::MatrixXd& Luu,
-                   Eigen::MatrixXd& Lxu) {
+// Columns [first, end) of Lxx ← src.Lxx, zero outside the support, reading src inside it only:
+// each column in one pass (a copied head and zeros, or zeros and the diagonal).
+template <typename Source, typename Target>
+void copyLxxColumnsOnSupport(const DerivativeSupport& support, const Source& src, Target&& Lxx,
+                             Eigen::Index first, Eigen::Index end) {
   const Eigen::Index ndx = Lxx.rows(), n = support.x_block;
-  for (Eigen::Index j = 0; j < ndx; ++j) {
+  for (Eigen::Index j = first; j < end; ++j) {
     double* out = Lxx.data() + j * Lxx.outerStride();
     const double* in = src.Lxx.data() + j * src.Lxx.outerStride();
     const Eigen::Index head = j < n ? n : 0;
@@ -75,6 +74,32 @@ void copyOnSupport(const DerivativeSupport& support, const Source& src, Eigen::V
     std::fill(out + head, out + ndx, 0.0);
     if (j >= n && support.x_diagonal) out[j] = in[j];
   }
+}
+
+// Columns [first, end) of Luu and Lxu (the control columns) ← src's, zero outside the support.
+template <typename Source, typename Target>
+void copyControlColumnsOnSupport(const DerivativeSupport& support, const Source& src, Target&& Luu,
+                                 Target&& Lxu, Eigen::Index first, Eigen::Index end) {
+  for (Eigen::Index a = first; a < end; ++a) {
+    if (support.u && !support.u_diagonal) {
+      Luu.col(a) = src.Luu.col(a);
+    } else {
+      Luu.col(a).setZero();
+      if (support.u) Luu(a, a) = src.Luu(a, a);
+    }
+    if (support.xu) {
+      Lxu.col(a) = src.Lxu.col(a);
+    } else {
+      Lxu.col(a).setZero();
+    }
+  }
+}
+
+// Lx, Lu ← src's, zero outside the support.
+template <typename Source, typename Target>
+void copyGradientOnSupport(const DerivativeSupport& support, const Source& src, Target&& Lx,
+                           Target&& Lu) {
+  const Eigen::Index ndx = Lx.size(), n = support.x_block;
   std::copy_n(src.Lx.data(), n, Lx.data());
   if (support.x_diagonal) {
     std::copy(src.Lx.data() + n, src.Lx.data() + ndx, Lx.data() + n);
@@ -83,21 +108,19 @@ void copyOnSupport(const DerivativeSupport& support, const Source& src, Eigen::V
   }
   if (support.u) {
     Lu = src.Lu;
-    if (support.u_diagonal) {
-      Luu.setZero();
-      Luu.diagonal() = src.Luu.diagonal();
-    } else {
-      Luu = src.Luu;
-    }
   } else {
     Lu.setZero();
-    Luu.setZero();
   }
-  if (support.xu) {
-    Lxu = src.Lxu;
-  } else {
-    Lxu.setZero();
-  }
+}
+
+// The five targets ← src (zero outside support), reading src inside the support only.
+template <typename Source>
+void copyOnSupport(const DerivativeSupport& support, const Source& src, Eigen::VectorXd& Lx,
+                   Eigen::VectorXd& Lu, Eigen::MatrixXd& Lxx, Eigen::MatrixXd& Luu,
+                   Eigen::MatrixXd& Lxu) {
+  copyLxxColumnsOnSupport(support, src, Lxx, 0, Lxx.cols());
+  copyGradientOnSupport(support, src, Lx, Lu);
+  copyControlColumnsOnSupport(support, src, Luu, Lxu, 0, Luu.cols());
 }
 
 }  // namespace quadmpc::solver::detail

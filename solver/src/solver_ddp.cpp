@@ -241,6 +241,29 @@ bool SolverDDP::backwardPass() {
   return ok;
 }
 
+bool SolverDDP::knotGains(int t) {
+  const auto i = static_cast<std::size_t>(t);
+  Eigen::MatrixXd& Quu = Quu_[i];
+  mirrorLower(Quu);
+  if (!std::isnan(ureg_)) Quu.diagonal().array() += ureg_;
+  if (!computeGains(t)) return false;
+  Quuk_[i].noalias() = Quu * k_[i];
+  Quuk_scratch_.head(nu_[i]) = Qu_[i] - Quuk_[i];
+  return true;
+}
+
+void SolverDDP::updateValueColumns(int t, Eigen::Index first, Eigen::Index end) {
+  const auto i = static_cast<std::size_t>(t);
+  const Eigen::Index n = end - first, ndx = Vxx_[i].rows();
+  // V(δx) = Q(δx, −k − K·δx): the general form stays right when the box QP clamps controls.
+  const auto K = K_[i].middleCols(first, n);
+  auto Vx = Vx_[i].segment(first, n);
+  Vx.noalias() -= K.transpose() * Quuk_scratch_.head(nu_[i]);
+  kernels::subtractProduct(Vx, Qxu_[i].middleRows(first, n), k_[i]);
+  kernels::subtractProduct(Vxx_[i].block(first, first, ndx - first, n),
+                           Qxu_[i].bottomRows(ndx - first), K, kernels::Part::kLower);
+}
+
 void SolverDDP::startBackwardPass() {
   const auto last = static_cast<std::size_t>(problem_->T());
   const ActionDataAbstract& dT = problem_->terminalData();
@@ -262,17 +285,8 @@ bool SolverDDP::backwardPassSerial() {
     Eigen::VectorXd& Vx = Vx_[i];
     Eigen::MatrixXd& Vxx = Vxx_[i];
     if (nu > 0) {
-      Eigen::MatrixXd& Quu = Quu_[i];
-      mirrorLower(Quu);
-      if (!std::isnan(ureg_)) Quu.diagonal().array() += ureg_;
-      if (!computeGains(t)) return false;
-      Quuk_[i].noalias() = Quu * k_[i];
-      // V(δx) = Q(δx, −k − K·δx): the general form stays right when the box QP clamps controls.
-      auto& gradient = Quuk_scratch_;
-      gradient.head(nu) = Qu_[i] - Quuk_[i];
-      Vx.noalias() -= K_[i].transpose() * gradient.head(nu);
-      kernels::subtractProduct(Vx, Qxu_[i], k_[i]);
-      kernels::subtractProduct(Vxx, Qxu_[i], K_[i], kernels::Part::kLower);
+      if (!knotGains(t)) return false;
+      updateValueColumns(t, 0, static_cast<Eigen::Index>(Vx.size()));
     }
     // Mirror the lower triangle: Vxx is exactly symmetric, and the next knot reads it whole.
     mirrorLower(Vxx);

@@ -10,14 +10,14 @@
 // Box-FDDP and ProxDDP alike, at the price of two meetings of the threads per knot.
 //
 // Per knot, each thread of the team:
-//   A. forms its range of Q's target columns (x columns, then u columns; thread 0 also the
-//      gradient q) from V' = V_{k+1};                                          — barrier —
-//   B. computes the feedforward (Cholesky of Quu, or the box QP) itself, identically on every
-//      thread (cheaper than waiting for one), then its range of K's columns and of Vxx's lower
-//      triangle, mirrors the rows of its columns, regularizes its diagonal and forms its share of
-//      the gap term Vxx·f̄.                                                      — barrier —
-// Thread 0 then sums the gap shares into Vx and commits k, Quu·k and the clamped Qu of the
-// knot, at the start of its next phase A (after the barrier: nobody reads them any more).
+//   A. forms its range of Q's x columns from V' = V_{k+1}; the last thread, the owner, takes
+//      fewer of them and also forms the u columns, the gradient q and the gains (knotGains, the
+//      serial pass's own: FDDP's Cholesky, Box-FDDP's box QP);                   — barrier —
+//   B. forms its range of Vxx's columns and Vx's rows (updateValueColumns, also the serial
+//      pass's), mirrors its rows into the upper triangle and regularizes its diagonal.
+//                                                                                 — barrier —
+// The owner adds the gap term Vxx·f̄ of the knot just finished at the start of its next
+// phase A, when Vxx is whole.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -25,6 +25,7 @@
 #include "backward_team.hpp"
 #include "quadmpc/solver/dense_kernels.hpp"
 #include "quadmpc/solver/solver_ddp.hpp"
+#include "scale_on_support.hpp"
 #include "thread_team.hpp"
 
 namespace quadmpc::solver {
@@ -34,44 +35,12 @@ namespace {
 using Index = Eigen::Index;
 
 // Q's columns [first, end) (x columns, then u columns) ← the knot's cost derivatives, zero
-// outside their support (the serial pass's copyOnSupport, by columns).
+// outside their support: the serial pass's copyOnSupport, by columns.
 void copyCostColumns(const ActionDataAbstract& d, QBlocks Q, Index first, Index end) {
   const Index ndx = Q.xx.rows();
-  const DerivativeSupport& s = d.cost_support;
-  const Index n = s.x_block;
-  for (Index j = first; j < std::min(end, ndx); ++j) {
-    double* out = Q.xx.data() + j * Q.xx.outerStride();
-    const double* in = d.Lxx.data() + j * d.Lxx.outerStride();
-    const Index head = j < n ? n : 0;
-    std::copy_n(in, head, out);
-    std::fill(out + head, out + ndx, 0.0);
-    if (j >= n && s.x_diagonal) out[j] = in[j];
-  }
-  for (Index a = std::max<Index>(first, ndx) - ndx; a < end - ndx; ++a) {
-    if (s.u && !s.u_diagonal) {
-      Q.uu.col(a) = d.Luu.col(a);
-    } else {
-      Q.uu.col(a).setZero();
-      if (s.u) Q.uu(a, a) = d.Luu(a, a);
-    }
-    if (s.xu) {
-      Q.xu.col(a) = d.Lxu.col(a);
-    } else {
-      Q.xu.col(a).setZero();
-    }
-  }
-}
-
-void copyCostGradient(const ActionDataAbstract& d, QBlocks Q) {
-  const Index ndx = Q.x.size();
-  const DerivativeSupport& s = d.cost_support;
-  const Index n = s.x_block;
-  for (Index r = 0; r < ndx; ++r) Q.x[r] = r < n || s.x_diagonal ? d.Lx[r] : 0.0;
-  if (s.u) {
-    Q.u = d.Lu;
-  } else {
-    Q.u.setZero();
-  }
+  detail::copyLxxColumnsOnSupport(d.cost_support, d, Q.xx, first, std::min(end, ndx));
+  detail::copyControlColumnsOnSupport(d.cost_support, d, Q.uu, Q.xu,
+                                      std::max<Index>(first, ndx) - ndx, end - ndx);
 }
 
 // C(j:, j) += (Fᵀ·W)(j:, j − first) for the columns j ∈ [first, first + W.cols()) of C: the
@@ -112,10 +81,6 @@ void accumulateDenseColumns(const ActionDataAbstract& d, const Eigen::MatrixXd& 
     Q.u.noalias() += d.Fu.transpose() * Vx;
   }
 }
-
-}  // namespace
-
-namespace {
 
 double median(const double* samples, int n) {
   double sorted[16];
@@ -227,27 +192,15 @@ bool SolverDDP::backwardPassParallel() {
           const Index a0 = bounds[id], a1 = owner ? ndx + nu : bounds[id + 1];
           if (owner && i + 1 < last && !addGap(i + 1)) failed_a.store(true);
           copyCostColumns(d, Q, a0, a1);
-          if (owner) copyCostGradient(d, Q);
+          if (owner) detail::copyGradientOnSupport(d.cost_support, d, Q.x, Q.u);
           if (use_transition_factors && d.factors.valid) {
             s.products.accumulateColumns(d.factors, Vxx_[i + 1], Vx_[i + 1], Q, a0, a1, owner);
           } else {
             accumulateDenseColumns(d, Vxx_[i + 1], Vx_[i + 1], Q, a0, a1, owner, s.W);
           }
-          if (owner && nu > 0) {
-            // The serial pass's gains, whole, on this thread (computeGains: FDDP's Cholesky or
-            // Box-FDDP's box QP), and the gradient Qu − Quu·k that every thread's Vx rows take.
-            Eigen::MatrixXd& Quu = Quu_[i];
-            for (Index c = 0; c < nu; ++c) {
-              for (Index r = c + 1; r < nu; ++r) Quu(c, r) = Quu(r, c);
-            }
-            if (!std::isnan(ureg_)) Quu.diagonal().array() += ureg_;
-            if (computeGains(t)) {
-              Quuk_[i].noalias() = Quu * k_[i];
-              Quuk_scratch_.head(nu) = Qu_[i] - Quuk_[i];
-            } else {
-              failed_a.store(true);
-            }
-          }
+          // The serial pass's gains, whole, on this thread (computeGains: FDDP's Cholesky or
+          // Box-FDDP's box QP), and the gradient Qu − Quu·k that every thread's Vx rows take.
+          if (owner && nu > 0 && !knotGains(t)) failed_a.store(true);
           backward_barrier_->wait(generation);
           if (failed_a.load(std::memory_order_relaxed)) break;
 
@@ -258,14 +211,7 @@ bool SolverDDP::backwardPassParallel() {
           const Index b0 = bounds[id], b1 = bounds[id + 1];
           Eigen::MatrixXd& Vxx = Vxx_[i];
           Eigen::VectorXd& Vx = Vx_[i];
-          if (nu > 0 && b0 < b1) {
-            const auto K = K_[i].middleCols(b0, b1 - b0);
-            Vx.segment(b0, b1 - b0).noalias() -= K.transpose() * Quuk_scratch_.head(nu);
-            kernels::subtractProduct(Vx.segment(b0, b1 - b0), Qxu_[i].middleRows(b0, b1 - b0),
-                                     k_[i]);
-            kernels::subtractProduct(Vxx.block(b0, b0, ndx - b0, b1 - b0),
-                                     Qxu_[i].bottomRows(ndx - b0), K, kernels::Part::kLower);
-          }
+          if (nu > 0 && b0 < b1) updateValueColumns(t, b0, b1);
           // The upper triangle's rows [b0, b1): the transpose of this thread's columns below them
           // (the rectangle right of its square, then the square's own upper part).
           const Index n = b1 - b0;

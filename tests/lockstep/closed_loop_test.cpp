@@ -94,12 +94,7 @@ TEST(LockstepClosedLoop, TurnsInPlace) {
 TEST(LockstepClosedLoop, RecoversFromA40NewtonLateralPushWhileTrotting) {
   Options o = options(14.0);
   o.events.push_back(locomote(3.0, 0.5, 0.0));
-  Event push;
-  push.t = 8.0;
-  push.kind = Event::Kind::Push;
-  push.force = {0.0, 40.0, 0.0};
-  push.duration = 0.1;
-  o.events.push_back(push);
+  o.events.push_back(lateralPush(8.0, 40.0));
   const Result r = run(o);
   const Window during = window(r, 8.0, 10.0, SafetyState::Locomote);
   const Window after = window(r, 10.0, 14.0, SafetyState::Locomote);

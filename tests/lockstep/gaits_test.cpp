@@ -177,11 +177,7 @@ TEST_P(LockstepPushes, RecoversFromHalfItsWeightSidewaysForATenthOfASecond) {
   const double vx = standing ? 0.0 : 0.6 * config.gaits.max_speed[static_cast<int>(c.gait)];
   if (!standing) o.events.push_back(gaitCommand(3.0, c.gait, vx));
   const RobotSize size = robotSize(o);
-  Event push;
-  push.t = 6.0;
-  push.kind = Event::Kind::Push;
-  push.force = {0.0, 0.5 * size.mass * size.gravity, 0.0};
-  push.duration = 0.1;
+  const Event push = lateralPush(6.0, 0.5 * size.mass * size.gravity);
   o.events.push_back(push);
   const Result r = run(o);
   const Window after = window(r, 5.0, 10.0, standing ? SafetyState::Stand : SafetyState::Locomote);

@@ -19,6 +19,16 @@ inline Event locomote(double t, double vx, double yaw_rate) {
   return e;
 }
 
+// A 0.1 s lateral push on the trunk of `force_y` N at t.
+inline Event lateralPush(double t, double force_y) {
+  Event e;
+  e.t = t;
+  e.kind = Event::Kind::Push;
+  e.force = {0.0, force_y, 0.0};
+  e.duration = 0.1;
+  return e;
+}
+
 struct Window {
   double vx = 0, vy = 0, wz = 0, z_min = 1e9, z_max = -1e9, tilt = 0;
   bool all_in_state = true;

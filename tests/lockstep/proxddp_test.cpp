@@ -39,14 +39,7 @@ Options slippery(const std::string& robot, const std::string& method, Task task)
   stand.mode = dds::Mode::kStand;
   o.events.push_back(stand);
   o.events.push_back(task == Task::kTurn ? locomote(3.0, 0.0, 0.6) : locomote(3.0, 0.4, 0.0));
-  if (task == Task::kPush) {
-    Event p;
-    p.t = 7.0;
-    p.kind = Event::Kind::Push;
-    p.force = {0.0, 40.0, 0.0};
-    p.duration = 0.1;
-    o.events.push_back(p);
-  }
+  if (task == Task::kPush) o.events.push_back(lateralPush(7.0, 40.0));
   return o;
 }
 

@@ -106,11 +106,7 @@ TEST_P(LockstepRobots, TurnsInPlace) {
 TEST_P(LockstepRobots, RecoversFromALateralPushScaledToItsMass) {
   Scenario s = setUp(GetParam(), 12.0);
   s.options.events.push_back(locomote(3.0, trotSpeed(s.standing_height), 0.0));
-  Event push;
-  push.t = 7.0;
-  push.kind = Event::Kind::Push;
-  push.force = {0.0, 0.3 * s.mass * 9.81, 0.0};
-  push.duration = 0.1;
+  const Event push = lateralPush(7.0, 0.3 * s.mass * 9.81);
   s.options.events.push_back(push);
   const Result r = quadmpc::lockstep::run(s.options);
   const Window after = window(r, 7.0, 12.0, SafetyState::Locomote);

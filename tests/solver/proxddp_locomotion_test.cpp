@@ -135,22 +135,22 @@ void slipperyFloor(const char* gait, const std::vector<StanceMask>& schedule,
   EXPECT_LE(violations(constrained).cone_relative, 1e-4);
 }
 
-TEST(ProxDdpLocomotion, TrotOnASlipperyFloorStaysInTheCone) {
+// Forward and turning together, at q12's standing height with 5 cm steps.
+LocomotionCommand forwardAndTurning(double vx, double yaw_rate) {
   LocomotionCommand cmd;
-  cmd.vx = 0.4;
-  cmd.yaw_rate = 0.4;
+  cmd.vx = vx;
+  cmd.yaw_rate = yaw_rate;
   cmd.body_height = 0.2848;
   cmd.step_height = 0.05;
-  slipperyFloor("trot", trotSchedule(), cmd);
+  return cmd;
+}
+
+TEST(ProxDdpLocomotion, TrotOnASlipperyFloorStaysInTheCone) {
+  slipperyFloor("trot", trotSchedule(), forwardAndTurning(0.4, 0.4));
 }
 
 TEST(ProxDdpLocomotion, WalkOnASlipperyFloorStaysInTheCone) {
-  LocomotionCommand cmd;
-  cmd.vx = 0.3;
-  cmd.yaw_rate = 0.3;
-  cmd.body_height = 0.2848;
-  cmd.step_height = 0.05;
-  slipperyFloor("walk", walkSchedule(), cmd);
+  slipperyFloor("walk", walkSchedule(), forwardAndTurning(0.3, 0.3));
 }
 
 TEST(ProxDdpLocomotion, MpcSolvesDoNotAllocate) {

@@ -155,6 +155,11 @@ class SolverDDP {
   bool backwardPassSerial();
   // The value function at the terminal knot, where both passes start.
   void startBackwardPass();
+  // Knot t's gains from its Q (computeGains on the mirrored, regularized Quu), Quu·k, and the
+  // gradient Qu − Quu·k in Quuk_scratch_; then the value update Vx −= Kᵀ·(Qu − Quu·k) + Qxu·k,
+  // Vxx −= Qxu·K (lower triangle) on the state columns [first, end). Shared by both passes.
+  bool knotGains(int t);
+  void updateValueColumns(int t, Eigen::Index first, Eigen::Index end);
   bool backwardPassParallel();
   void recordBackwardTime(bool parallel, double seconds);
   // The local model of knot t where the backward pass reads it: Qxx (lower triangle) into
