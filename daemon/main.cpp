@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,7 +28,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: quadmpcd --config FILE [--log-level L] [--check] [--bus NAME=SPEC]... [--set "
     "KEY=VALUE]...\n"
-    "                [--record DIR] [--replay] [--help]\n"
+    "                [--record DIR] [--replay [--replay-clock wall|log]] [--help]\n"
     "\n"
     "  --config FILE     robot config (config/q12.yaml); every section is validated at start\n"
     "  --check           validate the config (URDF, motors, buses, limits) and exit:\n"
@@ -40,6 +41,9 @@ constexpr const char* kUsage =
     "  --record DIR      write DIR/control.csv (every tick) and DIR/solves.csv (every solve)\n"
     "  --replay          listen only, for replayed logs: decode, estimate and step the safety\n"
     "                    machine, never send a frame, no MPC (daemon/README.md, \"Replay\")\n"
+    "  --replay-clock C  wall (default): tick on this computer's clock as the log plays;\n"
+    "                    log: tick on the log's time, from the replay clock frames that\n"
+    "                    `quadmpc-canlog clock` writes into the log (any playback pace)\n"
     "\n"
     "Commands arrive over DDS (rt/quadmpc/gait_cmd, rt/cmd_vel, rt/quadmpc/estop; see\n"
     "quadmpc-ctl), status goes out on rt/quadmpc/status, rt/joint_states, rt/odom.\n"
@@ -61,7 +65,8 @@ int main(int argc, char** argv) {
   // its own barriers only while it works. An operator's own setting is kept.
   ::setenv("OMP_WAIT_POLICY", "passive", 0);
   std::string config_path, log_level = "info";
-  bool check = false, replay = false;
+  bool check = false, replay = false, log_clock = false;
+  std::string replay_clock;
   std::vector<std::string> bus_overrides, settings;
   std::string record_dir;
   for (int i = 1; i < argc; ++i) {
@@ -90,6 +95,14 @@ int main(int argc, char** argv) {
       record_dir = value();
     } else if (a == "--replay") {
       replay = true;
+    } else if (a == "--replay-clock") {
+      replay_clock = value();
+      if (replay_clock != "wall" && replay_clock != "log") {
+        std::fprintf(stderr, "quadmpcd: --replay-clock is wall or log, not '%s'\n",
+                     replay_clock.c_str());
+        return 2;
+      }
+      log_clock = replay_clock == "log";
     } else {
       std::fprintf(stderr, "quadmpcd: unknown option '%s'\n%s", a.c_str(), kUsage);
       return 2;
@@ -97,6 +110,10 @@ int main(int argc, char** argv) {
   }
   if (config_path.empty()) {
     std::fprintf(stderr, "quadmpcd: --config FILE is required\n%s", kUsage);
+    return 2;
+  }
+  if (!replay_clock.empty() && !replay) {
+    std::fprintf(stderr, "quadmpcd: --replay-clock is for --replay only\n");
     return 2;
   }
   const auto level = spdlog::level::from_str(log_level);
@@ -168,9 +185,16 @@ int main(int argc, char** argv) {
         std::make_shared<const quadmpc::dynamics::Model>(quadmpc::daemon::buildRobotModel(config));
     const quadmpc::dynamics::Model& model = *model_ptr;
     auto shared = std::make_unique<quadmpc::daemon::SharedState>();
-    quadmpc::daemon::ControlLoop loop(config, model, *shared);
-    loop.setListenOnly(replay);
-    if (replay) spdlog::info("replay: listen-only, no MPC; the safety machine arms itself");
+    auto loop_ptr = log_clock
+                        ? std::make_unique<quadmpc::daemon::ControlLoop>(
+                              config, model, *shared, quadmpc::daemon::ControlLoop::OnLogClock{})
+                        : std::make_unique<quadmpc::daemon::ControlLoop>(config, model, *shared);
+    quadmpc::daemon::ControlLoop& loop = *loop_ptr;
+    if (replay && !log_clock) loop.setListenOnly(true);
+    if (replay)
+      spdlog::info(
+          "replay: listen-only, no MPC; the safety machine arms itself; ticking on {}",
+          log_clock ? "the log's time (its replay clock frames)" : "this computer's clock");
     spdlog::info(
         "quadmpcd: {} on {} buses ({}), control at {} Hz", config_path, loop.busCount(),
         [&] {

@@ -55,6 +55,16 @@ std::string applyThreadScheduling(const ThreadConfig& thread) {
 
 ControlLoop::ControlLoop(const DaemonConfig& config, const dynamics::Model& model,
                          SharedState& shared)
+    : ControlLoop(config, model, shared, false) {}
+
+ControlLoop::ControlLoop(const DaemonConfig& config, const dynamics::Model& model,
+                         SharedState& shared, OnLogClock)
+    : ControlLoop(config, model, shared, true) {
+  setListenOnly(true);
+}
+
+ControlLoop::ControlLoop(const DaemonConfig& config, const dynamics::Model& model,
+                         SharedState& shared, bool log_clock)
     : config_(config),
       shared_(shared),
       core_(model, makeControlCoreConfig(config, model), shared.policy.handoff, shared.telemetry) {
@@ -64,8 +74,16 @@ ControlLoop::ControlLoop(const DaemonConfig& config, const dynamics::Model& mode
     level_imu_ = levelImuAtRest(model, estimator.imu_frame, estimator.gravity);
   }
   period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / config.control.rate_hz));
+  log_clock_ = log_clock;
+  can::MotorBusOptions bus_options;
+  if (log_clock) {
+    bus_options.replay_clock = true;
+    // The playback runs ahead while the loop is descheduled; the frames wait for it (a second
+    // of a 1 kHz bus with three motors is 7000 frames, about 4 MB of kernel buffers).
+    bus_options.receive_buffer_bytes = 8 << 20;
+  }
   for (std::size_t b = 0; b < config.motors.buses.size(); ++b)
-    buses_.push_back(std::make_unique<can::MotorBus>(config.motors, b));
+    buses_.push_back(std::make_unique<can::MotorBus>(config.motors, b, "", bus_options));
   if (buses_.size() > kMaxBuses)
     throw std::invalid_argument("quadmpcd drives at most " + std::to_string(kMaxBuses) + " buses");
   bus_commands_.resize(buses_.size());
@@ -129,7 +147,9 @@ void ControlLoop::copyBusCounters(ControlSnapshot& out) {
 }
 
 void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutting_down) {
-  for (auto& bus : buses_) bus->poll_feedback();
+  // On the log's clock, runOnLogClock has taken exactly the frames before now_ns.
+  if (!log_clock_)
+    for (auto& bus : buses_) bus->poll_feedback();
 
   ControlInputs& in = inputs_;
   in.now_ns = now_ns;
@@ -223,7 +243,82 @@ void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutt
   shared_.heartbeat.fetch_add(1, std::memory_order_relaxed);
 }
 
+void ControlLoop::countTick(std::int64_t t_ns, std::int64_t lateness_ns, std::int64_t compute_ns) {
+  stats_.t_ns = t_ns;
+  stats_.state = core_.safety().state();
+  stats_.lateness_max_ns = std::max(stats_.lateness_max_ns, lateness_ns);
+  stats_.lateness_sum_ns += lateness_ns;
+  stats_.compute_max_ns = std::max(stats_.compute_max_ns, compute_ns);
+  stats_.compute_sum_ns += compute_ns;
+  ++stats_.ticks;
+  if (stats_.ticks >= 10) {
+    copyBusCounters(stats_);
+    shared_.control_status.publish(stats_);
+    stats_.lateness_max_ns = stats_.lateness_sum_ns = 0;
+    stats_.compute_max_ns = stats_.compute_sum_ns = 0;
+    stats_.ticks = 0;
+  }
+}
+
+int ControlLoop::advanceBusClocks(std::int64_t next_us) {
+  int behind = -1;
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    can::MotorBus& bus = *buses_[b];
+    const auto late = [&] {
+      return next_us == can::kNoReplayClock ? bus.replay_clock_us() == can::kNoReplayClock
+                                            : bus.replay_clock_us() < next_us;
+    };
+    if (late()) bus.poll_feedback_to_clock(next_us);
+    if (late() && behind < 0) behind = static_cast<int>(b);
+  }
+  return behind;
+}
+
+void ControlLoop::runOnLogClock() {
+  // The log's time of the next tick, in microseconds (the clock frames' unit); until every bus
+  // has sent its first clock frame, none.
+  std::int64_t next_us = can::kNoReplayClock;
+  const std::int64_t period_us = std::max<std::int64_t>(1, period_ns_ / 1000);
+  std::int64_t waiting_since = monotonicNowNs();
+  std::int64_t next_wait_report = waiting_since;
+  while (!shared_.stop.load(std::memory_order_relaxed)) {
+    int behind = advanceBusClocks(next_us);
+    if (behind < 0 && next_us == can::kNoReplayClock) {
+      // Every bus has its first clock frame: the first tick is at the latest of them.
+      for (const auto& bus : buses_) next_us = std::max(next_us, bus->replay_clock_us());
+      behind = advanceBusClocks(next_us);
+    }
+    const std::int64_t wall = monotonicNowNs();
+    if (behind < 0) {
+      tick(next_us * 1000, 0, false);
+      countTick(next_us * 1000, 0, monotonicNowNs() - wall);
+      next_us += period_us;
+      waiting_since = wall;
+      stats_.replay_wait_ns = 0;
+      stats_.replay_waiting_bus = -1;
+      continue;
+    }
+    // Waiting for the log: the loop is alive (the I/O thread's watchdog), and says on what.
+    shared_.heartbeat.fetch_add(1, std::memory_order_relaxed);
+    if (wall >= next_wait_report) {
+      stats_.replay_wait_ns = wall - waiting_since;
+      stats_.replay_waiting_bus = behind;
+      copyBusCounters(stats_);
+      shared_.control_status.publish(stats_);
+      next_wait_report = wall + 100'000'000;
+    }
+    sleepUntilNs(wall + 200'000);
+  }
+}
+
 void ControlLoop::run() {
+  if (log_clock_) {
+    runOnLogClock();
+    stats_.state = core_.safety().state();
+    shared_.control_status.publish(stats_);
+    shared_.stopped.store(true);
+    return;
+  }
   const std::int64_t start = monotonicNowNs();
   std::int64_t deadline = start + period_ns_;
   std::int64_t stop_at = 0;  // when shutdown damping ends
@@ -244,27 +339,13 @@ void ControlLoop::run() {
     if (stopping && woke >= stop_at) break;
     tick(woke, lateness, stopping);
     const std::int64_t done = monotonicNowNs();
-    const std::int64_t compute = done - woke;
-    stats_.t_ns = woke;
-    stats_.state = core_.safety().state();
-    stats_.lateness_max_ns = std::max(stats_.lateness_max_ns, lateness);
-    stats_.lateness_sum_ns += lateness;
-    stats_.compute_max_ns = std::max(stats_.compute_max_ns, compute);
-    stats_.compute_sum_ns += compute;
-    ++stats_.ticks;
     deadline += period_ns_;
     if (done > deadline) {
       ++stats_.overruns;
       // Skip the missed deadlines rather than bursting to catch up.
       while (deadline < done) deadline += period_ns_;
     }
-    if (stats_.ticks >= 10) {
-      copyBusCounters(stats_);
-      shared_.control_status.publish(stats_);
-      stats_.lateness_max_ns = stats_.lateness_sum_ns = 0;
-      stats_.compute_max_ns = stats_.compute_sum_ns = 0;
-      stats_.ticks = 0;
-    }
+    countTick(woke, lateness, done - woke);
   }
   // Disable every motor, repeated because a frame may be lost; wait a little between sends.
   for (int i = 0; i < 3 && !listen_only_; ++i) {

@@ -144,6 +144,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   std::int64_t next_joint = 0, next_status = 0, next_odom = 0, next_watchdog = 0, next_tf = 0;
   std::int64_t last_imu = dds::monotonic_now_ns();
   bool imu_missing_logged = false;
+  bool replay_wait_logged = false;
   std::uint64_t last_heartbeat = 0;
   std::uint64_t seen_sequence = filter.snapshot().sequence;
   std::uint32_t faults = 0;
@@ -224,6 +225,18 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       dropped_logged = shared.telemetry.dropped();
     }
     if (const ControlSnapshot* c = shared.control_status.read()) control = *c;
+    if (control.replay_waiting_bus < 0) {
+      replay_wait_logged = false;
+    } else if (control.replay_wait_ns >= 2'000'000'000 && !replay_wait_logged) {
+      // Once per wait: at a log's end this is the normal state, and it lasts.
+      replay_wait_logged = true;
+      const auto b = static_cast<std::size_t>(control.replay_waiting_bus);
+      spdlog::info(
+          "replay: waiting {:.1f} s for the log's clock on bus {}: the log ended, or is played "
+          "without replay clock frames (quadmpc-canlog clock writes them)",
+          control.replay_wait_ns * 1e-9,
+          b < config.motors.buses.size() ? config.motors.buses[b].name : std::to_string(b));
+    }
     shared.solves.drain([&](const SolveRecord& r) {
       solves.add(r);
       if (recorder) recorder->solve(r);

@@ -101,6 +101,36 @@ TEST(CanlogTool, UsageAndInputErrors) {
   EXPECT_NE(r.output.find("line 2"), std::string::npos) << r.output;
 }
 
+// clock on the hand-worked log (3 ms, frames on can0 and can1): every millisecond from the first
+// stamp, a clock frame per interface after the frames stamped up to it; nothing else changes.
+TEST(CanlogTool, ClockWritesReplayClockFramesIntoTheLog) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("quadmpc-canlog-clocked-" + std::to_string(::getpid()) + ".log");
+  ToolRun r = run_tool("clock " + log_path() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("8 frames, 8 clock frames every 1000 us"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // 1700000000000000 us = 0x060A24181E4000, and 1 ms later ...E43E8: the clock's 7 bytes after
+  // C1, least significant first.
+  const std::string at0 = " 1FFFFC10#C100401E18240A06\n", at1 = " 1FFFFC10#C1E8431E18240A06\n";
+  const std::string want =
+      "(1700000000.000000) can0 001#FFFFFFFFFFFFFFFC\n"
+      "(1700000000.000000) can0" +
+      at0 + "(1700000000.000000) can1" + at0 +
+      "(1700000000.000180) can0 011#1180008008001E20\n"
+      "(1700000000.001000) can0 002#BFFFBFF800400400\n"
+      "(1700000000.001000) can0" +
+      at1 + "(1700000000.001000) can1" + at1 + "(1700000000.001170) can0 012#12C000FFF000282A\n";
+  EXPECT_EQ(text.substr(0, want.size()), want);
+  std::filesystem::remove(out);
+  r = run_tool("clock " + log_path() + " -o " + out.string() + " --period-us 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--period-us needs a positive whole number"), std::string::npos);
+  r = run_tool("clock " + log_path());
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 TEST(CanlogTool, ReplayMapsSpeedAndLoopsOverUdp) {
   const std::string spec = test::new_udp_spec();
   auto bus = open_can_bus(spec);

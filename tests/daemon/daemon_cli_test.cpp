@@ -109,12 +109,21 @@ TEST(QuadmpcdCli, SaysWhenSchedulingIsNotAppliedAndStopsCleanlyOnSigterm) {
 TEST(QuadmpcdCli, HelpNamesEveryOptionAndBadOptionsExitTwo) {
   const auto help = quadmpcd({"--help"});
   EXPECT_EQ(help.status, 0);
-  for (const char* option : {"--config", "--check", "--log-level", "--bus", "--set", "--record"})
+  for (const char* option :
+       {"--config", "--check", "--log-level", "--bus", "--set", "--record", "--replay-clock"})
     EXPECT_NE(help.output.find(option), std::string::npos) << option << "\n" << help.output;
   EXPECT_EQ(quadmpcd({"--frobnicate"}).status, 2);
   EXPECT_EQ(quadmpcd({"--check"}).status, 2);  // no --config
   EXPECT_EQ(quadmpcd({"--config"}).status, 2);
   EXPECT_EQ(quadmpcd({"--config", "x.yaml", "--log-level", "loud"}).status, 2);
+  const auto clock = quadmpcd({"--config", "x.yaml", "--replay", "--replay-clock", "mine"});
+  EXPECT_EQ(clock.status, 2);
+  EXPECT_NE(clock.output.find("--replay-clock is wall or log, not 'mine'"), std::string::npos)
+      << clock.output;
+  const auto alone = quadmpcd({"--config", "x.yaml", "--replay-clock", "log"});
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_NE(alone.output.find("--replay-clock is for --replay only"), std::string::npos)
+      << alone.output;
 }
 
 }  // namespace

@@ -29,21 +29,20 @@ add_test(NAME can_vm.harness_skips_without_qemu
 set_tests_properties(can_vm.harness_skips_without_qemu PROPERTIES LABELS unit TIMEOUT 30)
 
 # The replay fixtures (tests/replay) through real SocketCAN: inside the VM, quadmpcd --replay
-# listens on vcan0..3 and canplayer plays each recorded log onto them.
+# listens on vcan0..3 and canplayer plays each recorded log onto them, with replay clock frames
+# (quadmpc-canlog clock) that the daemon ticks on (--replay-clock log). The emulated VM (TCG)
+# plays 2 s of log in 5-26 s, unevenly, with stalls of the whole VM; on the log's clock none of
+# that changes the outcome. To show it, the test runs beside a busy loop on every core of the
+# host (with-cpu-hog) and one inside the VM, and alone (RUN_SERIAL), so that the hogs slow no
+# other test.
 if(TARGET quadmpc-canlog)  # replay_test is defined in tests/replay, after this directory
-  # Up to three attempts inside one boot. The emulated VM (TCG) plays 2 s of log in 5-7 s on a
-  # quiet host, but in 12-26 s on a stalling one, with gaps that the daemon reports as motor
-  # timeouts; replay_test gives the daemon a motor timeout of 1 s here (0.2 s of log at the VM's
-  # pace, tests/replay/README.md), which a stall of the whole VM still exceeds at times. So this
-  # test also carries the label host-timing, which tools/test runs only with
-  # QUADMPC_HOST_TIMING=1. The udp:// variant (tests/replay) runs the same checks without the
-  # VM in every run.
   add_test(NAME replay_vm.fixtures_through_vcan_with_canplayer
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm-run --workdir ${CMAKE_CURRENT_BINARY_DIR}/vm-replay
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with-cpu-hog --
+      ${CMAKE_CURRENT_SOURCE_DIR}/vm-run --workdir ${CMAKE_CURRENT_BINARY_DIR}/vm-replay
       --timeout 840 -- sh -c
-      "for i in 1 2 3; do \"$0\" && exit 0; echo \"replay attempt $i failed\"; done; exit 1"
+      "(while :; do :; done) & hog=$!; \"$0\"; rc=$?; kill $hog; exit $rc"
       $<TARGET_FILE:replay_test>)
   set_tests_properties(replay_vm.fixtures_through_vcan_with_canplayer PROPERTIES
-    LABELS "vm;host-timing" SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK qemu_vm
+    LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK qemu_vm RUN_SERIAL TRUE
     ENVIRONMENT "QUADMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};QUADMPC_REPLAY_TRANSPORT=vcan")
 endif()

@@ -11,6 +11,7 @@ namespace quadmpc::canlog {
 int record(const std::vector<std::string>& args);
 int replay(const std::vector<std::string>& args);
 int decode(const std::vector<std::string>& args);
+int clock(const std::vector<std::string>& args);
 
 // "DEST=SRC" as canplayer writes its interface assignments; throws std::invalid_argument.
 std::pair<std::string, std::string> parse_assignment(std::string_view text);

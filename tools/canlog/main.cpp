@@ -2,6 +2,7 @@
 //   record IFACE... -o FILE [--duration S] [--count N]
 //   replay FILE [--map DEST=SRC]... [--speed X] [--loop [N]]
 //   decode FILE --config CONFIG [--map IFACE=BUS]...
+//   clock FILE -o OUT [--period-us N]
 #include <fmt/format.h>
 
 #include <exception>
@@ -24,6 +25,10 @@ constexpr const char* kUsage = R"(usage: quadmpc-canlog <command> ...
       Print the motor commands and feedback of a log as CSV, in joint units, using the
       buses:/motors: table of CONFIG (a robot YAML). Log interfaces match a bus's spec or name;
       --map reads IFACE as BUS (e.g. vcan0=can0).
+  clock FILE -o OUT [--period-us N]
+      Write FILE to OUT with replay clock frames every N us (1000), on every interface of the
+      log: `quadmpcd --replay --replay-clock log` then ticks on the log's time, however fast or
+      unevenly replay or canplayer plays OUT.
 )";
 
 }  // namespace
@@ -39,6 +44,7 @@ int main(int argc, char** argv) {
     if (command == "record") return quadmpc::canlog::record(args);
     if (command == "replay") return quadmpc::canlog::replay(args);
     if (command == "decode") return quadmpc::canlog::decode(args);
+    if (command == "clock") return quadmpc::canlog::clock(args);
     throw quadmpc::canlog::UsageError{"unknown command '" + command + "'"};
   } catch (const quadmpc::canlog::UsageError& e) {
     fmt::print(stderr, "quadmpc-canlog: {}\n\n{}", e.message, kUsage);

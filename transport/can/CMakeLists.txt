@@ -14,6 +14,7 @@ quadmpc_add_library(can
     src/motor_emulator.cpp
     src/log_decoder.cpp
     src/motor_bus.cpp
+    src/replay_clock.cpp
   PUBLIC_LIBS
   PRIVATE_LIBS fmt::fmt yaml-cpp)
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "quadmpc/can/replay_clock.hpp"
+
 namespace quadmpc::can {
 
 namespace {
@@ -12,12 +14,14 @@ bool is_cubemars(const MotorConfig& m) {
 }
 }  // namespace
 
-MotorBus::MotorBus(const MotorTable& table, std::size_t bus_index,
-                   const std::string& spec_override) {
+MotorBus::MotorBus(const MotorTable& table, std::size_t bus_index, const std::string& spec_override,
+                   const MotorBusOptions& bus_options) {
   if (bus_index >= table.buses.size()) {
     throw MotorConfigError("MotorBus: bus index " + std::to_string(bus_index) + " out of range");
   }
   BusOptions options;
+  if (bus_options.replay_clock) options.receive_extended_ids.push_back(kReplayClockId);
+  options.receive_buffer_bytes = bus_options.receive_buffer_bytes;
   for (std::size_t i = 0; i < table.motors.size(); ++i) {
     const MotorConfig& m = table.motors[i];
     if (m.bus_index != bus_index) continue;
@@ -66,44 +70,66 @@ SendResult MotorBus::send_special(SpecialCommand command) noexcept {
 }
 
 std::size_t MotorBus::poll_feedback() noexcept {
+  return drain(INT64_MAX);
+}
+
+std::size_t MotorBus::poll_feedback_to_clock(std::int64_t target_us) noexcept {
+  return drain(target_us);
+}
+
+std::size_t MotorBus::drain(std::int64_t stop_at_clock_us) noexcept {
   std::size_t taken = 0;
+  bool queue_empty = false;  // the last receive returned less than a full batch
   for (;;) {
-    const ReceiveResult r = bus_->receive(rx_);
-    for (std::size_t i = 0; i < r.received; ++i) {
-      const CanFrame& f = rx_[i];
-      std::size_t k = 0;
-      while (k < motors_.size() && !is_reply_of(motors_[k], f)) ++k;
-      if (k == motors_.size()) {
-        // On a CubeMars reply ID of ours, a driver we do not have; otherwise not ours at all.
-        bool cubemars_id = false;
-        for (const MotorConfig& m : motors_) {
-          cubemars_id = cubemars_id || (is_cubemars(m) && f.flags == 0 && f.id == m.master_id);
-        }
-        ++(cubemars_id ? counters_.unknown_driver_id : counters_.foreign_frames);
+    while (rx_next_ < rx_end_) {
+      const CanFrame& f = rx_[rx_next_++];
+      if (const auto clock = read_replay_clock_frame(f)) {
+        replay_clock_us_ = *clock;
+        ++counters_.replay_clock_frames;
+        if (*clock >= stop_at_clock_us) return taken;
         continue;
       }
-      MitFeedback raw;
-      if (codecs_[k].decode_feedback(f, raw) != DecodeError::kNone) {
-        ++counters_.bad_feedback;
-        continue;
-      }
-      if (raw.id_nibble != (motors_[k].can_id & 0xF)) {
-        ++counters_.id_mismatch;
-        continue;
-      }
-      // The reply's "no error" says nothing about motor mode: that is what we last sent.
-      if (is_cubemars(motors_[k]) && raw.status == MotorStatus::kEnabled &&
-          commanded_enabled_[k] == 0) {
-        raw.status = MotorStatus::kDisabled;
-      }
-      slots_[k].joint = motor_to_joint(motors_[k], raw);
-      slots_[k].timestamp_ns = f.timestamp_ns;
-      ++slots_[k].count;
-      ++taken;
+      take(f, taken);
     }
-    if (r.received < rx_.size()) break;
+    if (queue_empty) return taken;
+    // Everything received so far is taken: ask the bus for more.
+    const ReceiveResult r = bus_->receive(rx_);
+    rx_next_ = 0;
+    rx_end_ = r.received;
+    queue_empty = r.received < rx_.size();
   }
-  return taken;
+}
+
+void MotorBus::take(const CanFrame& f, std::size_t& taken) noexcept {
+  std::size_t k = 0;
+  while (k < motors_.size() && !is_reply_of(motors_[k], f)) ++k;
+  if (k == motors_.size()) {
+    // On a CubeMars reply ID of ours, a driver we do not have; otherwise not ours at all.
+    bool cubemars_id = false;
+    for (const MotorConfig& m : motors_) {
+      cubemars_id = cubemars_id || (is_cubemars(m) && f.flags == 0 && f.id == m.master_id);
+    }
+    ++(cubemars_id ? counters_.unknown_driver_id : counters_.foreign_frames);
+    return;
+  }
+  MitFeedback raw;
+  if (codecs_[k].decode_feedback(f, raw) != DecodeError::kNone) {
+    ++counters_.bad_feedback;
+    return;
+  }
+  if (raw.id_nibble != (motors_[k].can_id & 0xF)) {
+    ++counters_.id_mismatch;
+    return;
+  }
+  // The reply's "no error" says nothing about motor mode: that is what we last sent.
+  if (is_cubemars(motors_[k]) && raw.status == MotorStatus::kEnabled &&
+      commanded_enabled_[k] == 0) {
+    raw.status = MotorStatus::kDisabled;
+  }
+  slots_[k].joint = motor_to_joint(motors_[k], raw);
+  slots_[k].timestamp_ns = f.timestamp_ns;
+  ++slots_[k].count;
+  ++taken;
 }
 
 }  // namespace quadmpc::can

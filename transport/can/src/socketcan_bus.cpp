@@ -63,6 +63,10 @@ class SocketCanBus final : public CanBus {
         // Exact standard-ID data frames: EFF and RTR bits take part in the match and must be 0.
         filters.push_back({id & CAN_SFF_MASK, CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG});
       }
+      for (std::uint32_t id : options_.receive_extended_ids) {
+        filters.push_back(
+            {(id & CAN_EFF_MASK) | CAN_EFF_FLAG, CAN_EFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG});
+      }
       set_option(SOL_CAN_RAW, CAN_RAW_FILTER, filters.data(),
                  static_cast<socklen_t>(filters.size() * sizeof(can_filter)), "CAN_RAW_FILTER");
     }
@@ -72,6 +76,12 @@ class SocketCanBus final : public CanBus {
     if (options_.fd_frames) {
       const int on = 1;
       set_option(SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on, "CAN_RAW_FD_FRAMES");
+    }
+    if (options_.receive_buffer_bytes > 0) {
+      // FORCE goes past net.core.rmem_max (root); the plain option is capped by it.
+      const int bytes = options_.receive_buffer_bytes;
+      if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) != 0)
+        set_option(SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes, "SO_RCVBUF");
     }
     const int on = 1;
     set_option(SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on, "SO_TIMESTAMPNS");

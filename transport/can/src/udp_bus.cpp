@@ -128,6 +128,11 @@ class UdpBus final : public CanBus {
     if (fd_ < 0) fail("socket");
     const int on = 1;
     if (::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0) fail("SO_TIMESTAMPNS");
+    if (const int bytes = options.receive_buffer_bytes; bytes > 0) {
+      if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) != 0 &&
+          ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes) != 0)
+        fail("SO_RCVBUF");
+    }
     hub_address_.sin_family = AF_INET;
     hub_address_.sin_port = htons(port);
     hub_address_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
@@ -252,8 +257,8 @@ class UdpBus final : public CanBus {
   bool wanted(const CanFrame& f) const {
     if (f.fd() && !options_.fd_frames) return false;
     if (options_.receive_ids.empty()) return true;
-    if (f.extended() || f.remote()) return false;
-    for (std::uint32_t id : options_.receive_ids) {
+    if (f.remote()) return false;
+    for (std::uint32_t id : f.extended() ? options_.receive_extended_ids : options_.receive_ids) {
       if (id == f.id) return true;
     }
     return false;

@@ -58,6 +58,10 @@ struct ControlSnapshot {
   std::uint32_t ticks = 0;
   std::uint64_t overruns = 0;                  // ticks whose deadline had passed when they finished
   std::array<BusSnapshot, kMaxBuses> buses{};  // in the order of the config's buses:
+  // Replay on the log's clock: how long the loop has been waiting for the log's time to reach
+  // its next tick, and on which bus (-1: not waiting). The log ended, stalled, or has no clock.
+  std::int64_t replay_wait_ns = 0;
+  int replay_waiting_bus = -1;
 };
 
 // Everything the threads share.
@@ -82,6 +86,13 @@ class ControlLoop {
   // Opens every bus (throws on failure). The control core's transition log is drained by the
   // I/O thread through transitions().
   ControlLoop(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared);
+  // Replay on the log's time (quadmpcd --replay --replay-clock log): listen-only, with buses
+  // that take replay clock frames (transport/can replay_clock.hpp), and run() ticks whenever
+  // every bus's clock has reached the next tick's time, at that time, instead of sleeping on
+  // CLOCK_MONOTONIC. The outcome then does not depend on the pace of the playback.
+  struct OnLogClock {};
+  ControlLoop(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared,
+              OnLogClock);
 
   // Runs until shared.stop, then damps for safety.shutdown_damping_s, disables the motors and
   // returns. Applies the thread's scheduling first (logged by the caller via `notes`).
@@ -114,6 +125,14 @@ class ControlLoop {
     std::uint8_t k = 0;  // index on the bus
   };
   SafetyRequest requestFrom(const dds::CommandSnapshot& c);
+  ControlLoop(const DaemonConfig& config, const dynamics::Model& model, SharedState& shared,
+              bool log_clock);
+  void runOnLogClock();
+  // Brings bus clocks to next_us (the first clock frames while next_us is kNoReplayClock);
+  // returns the first bus still behind, or -1.
+  int advanceBusClocks(std::int64_t next_us);
+  // The per-tick statistics, and the snapshot every 10 ticks.
+  void countTick(std::int64_t t_ns, std::int64_t lateness_ns, std::int64_t compute_ns);
 
   const DaemonConfig& config_;
   SharedState& shared_;
@@ -131,8 +150,9 @@ class ControlLoop {
   ControlSnapshot stats_;
   std::int64_t period_ns_ = 1'000'000;
   bool listen_only_ = false;
-  bool armed_ = false;   // listen-only: the StandUp request that arms the machine was issued
-  ImuSample level_imu_;  // listen-only without an IMU: a level base at rest
+  bool log_clock_ = false;  // listen-only on the replay clock frames
+  bool armed_ = false;      // listen-only: the StandUp request that arms the machine was issued
+  ImuSample level_imu_;     // listen-only without an IMU: a level base at rest
   // The newest IMU reading that differed from the one before it, and when it came (frozen IMU
   // detection: a repeated reading is not a fresh one).
   ImuSample last_new_imu_;

@@ -65,6 +65,12 @@ struct BusStats {
 struct BusOptions {
   // Identifiers to receive (standard IDs); empty receives everything.
   std::vector<std::uint32_t> receive_ids;
+  // Extended (29-bit) identifiers to receive as well when receive_ids filters.
+  std::vector<std::uint32_t> receive_extended_ids;
+  // The socket's receive buffer in bytes (0: the system's default). A listener that may fall
+  // behind its sender for a while (a log replay on a loaded host) needs room to catch up: the
+  // kernel drops what does not fit.
+  int receive_buffer_bytes = 0;
   // Hand error frames to the caller too (they are always counted in BusStats).
   bool deliver_error_frames = false;
   // Accept and send CAN FD frames.

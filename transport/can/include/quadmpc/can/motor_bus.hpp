@@ -3,6 +3,7 @@
 // motor (joint units in, motor frames out) and sends them as one batch; another drains the
 // feedback into one slot per motor. Built at set-up time from the motor table; after that
 // send and poll are noexcept, non-blocking and allocation-free.
+#include <climits>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -27,7 +28,18 @@ struct MotorBusCounters {
   std::uint64_t id_mismatch = 0;     // feedback whose ID nibble is not the motor's CAN ID
   // On a CubeMars reply ID of ours, but byte 0 is none of our drivers' IDs (or no byte 0).
   std::uint64_t unknown_driver_id = 0;
+  std::uint64_t replay_clock_frames = 0;  // replay clock frames taken (replay_clock.hpp)
 };
+
+struct MotorBusOptions {
+  // Take replay clock frames (replay_clock.hpp) too: the bus's kernel filter lets them in.
+  bool replay_clock = false;
+  // BusOptions::receive_buffer_bytes (0: the system's default).
+  int receive_buffer_bytes = 0;
+};
+
+// replay_clock_us() before the first clock frame.
+inline constexpr std::int64_t kNoReplayClock = INT64_MIN;
 
 // Routing: a DaMiao reply is its motor's by the CAN ID (master_id); CubeMars replies may share
 // one CAN ID (0x000 by the AK manual) and are its motor's by byte 0, the driver ID (can_id).
@@ -41,7 +53,8 @@ class MotorBus {
  public:
   // Opens bus bus_index of the table (its spec, or spec_override when not empty), with kernel
   // filters for the motors' master IDs. Throws CanOpenError / MotorConfigError.
-  MotorBus(const MotorTable& table, std::size_t bus_index, const std::string& spec_override = "");
+  MotorBus(const MotorTable& table, std::size_t bus_index, const std::string& spec_override = "",
+           const MotorBusOptions& options = {});
 
   std::size_t motor_count() const noexcept { return motors_.size(); }
   // Index into MotorTable::motors of this bus's k-th motor (the order of the table).
@@ -60,6 +73,13 @@ class MotorBus {
   bool commanded_enabled(std::size_t k) const noexcept { return commanded_enabled_[k] != 0; }
   // Drains pending frames into the feedback slots; returns how many feedback frames it took.
   std::size_t poll_feedback() noexcept;
+  // Replay on the log's time: takes pending frames in order up to and including the first
+  // replay clock frame at or after log time target_us, and keeps the frames behind it for the
+  // next call. So every frame stamped before a tick's time, and none after, is in the slots
+  // when the tick runs. Returns how many feedback frames it took.
+  std::size_t poll_feedback_to_clock(std::int64_t target_us) noexcept;
+  // The newest replay clock frame's log time, kNoReplayClock before the first.
+  std::int64_t replay_clock_us() const noexcept { return replay_clock_us_; }
 
   const MotorFeedbackSlot& feedback(std::size_t k) const noexcept { return slots_[k]; }
   const ClampCounters& clamp_counters(std::size_t k) const noexcept {
@@ -76,7 +96,12 @@ class MotorBus {
   std::vector<CanFrame> tx_;
   std::vector<std::size_t> tx_motor_;  // send_special: the motor of each frame in tx_
   std::vector<std::uint8_t> commanded_enabled_;
+  std::size_t drain(std::int64_t stop_at_clock_us) noexcept;
+  void take(const CanFrame& f, std::size_t& taken) noexcept;
+
   std::vector<CanFrame> rx_;
+  std::size_t rx_next_ = 0, rx_end_ = 0;  // rx_[rx_next_, rx_end_): received, not yet taken
+  std::int64_t replay_clock_us_ = kNoReplayClock;
   MotorBusCounters counters_;
   std::unique_ptr<CanBus> bus_;
 };
