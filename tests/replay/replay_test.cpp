@@ -471,11 +471,12 @@ TEST(ReplayOnTheLogClock, TheOutcomeDoesNotDependOnThePlaybackPace) {
       << transitions[0];
 }
 
-// The four recorded so far are all there (a fixture lost from the tree would otherwise go
+// The six recorded so far are all there (a fixture lost from the tree would otherwise go
 // unnoticed: the list above is what is found).
 TEST(ReplayFixtures, TheRecordedFixturesAreFound) {
   const std::vector<std::string> names = fixtureNames();
-  for (const char* name : {"motor-error", "motor-timeout", "over-temperature", "trot"})
+  for (const char* name :
+       {"frame-loss", "motor-error", "motor-reboot", "motor-timeout", "over-temperature", "trot"})
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
 }
 
