@@ -143,13 +143,17 @@ void ControlLoop::copyBusCounters(ControlSnapshot& out) {
     o.rx_errors = static_cast<std::uint32_t>(st.receive_errors + st.error_frames +
                                              st.dropped_by_kernel + st.malformed);
     o.bus_off = static_cast<std::uint32_t>(st.bus_off);
+    const can::MotorBusCounters& mc = buses_[b]->counters();
+    o.rejected_replies = mc.rejected();
+    o.implausible_jumps = mc.implausible_jumps;
+    o.foreign_frames = mc.foreign_frames;
   }
 }
 
 void ControlLoop::tick(std::int64_t now_ns, std::int64_t lateness_ns, bool shutting_down) {
   // On the log's clock, runOnLogClock has taken exactly the frames before now_ns.
   if (!log_clock_)
-    for (auto& bus : buses_) bus->poll_feedback();
+    for (auto& bus : buses_) bus->poll_feedback(now_ns);
 
   ControlInputs& in = inputs_;
   in.now_ns = now_ns;

@@ -145,6 +145,11 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   std::int64_t last_imu = dds::monotonic_now_ns();
   bool imu_missing_logged = false;
   bool replay_wait_logged = false;
+  // The bus frames dropped so far as last logged, and when: dropped replies at most once a
+  // second per bus; frames of other devices (normal on a shared bus) once a minute.
+  std::array<BusSnapshot, kMaxBuses> frames_logged{};
+  std::int64_t next_frames_log = 0;
+  std::array<std::int64_t, kMaxBuses> next_foreign_log{};
   std::uint64_t last_heartbeat = 0;
   std::uint64_t seen_sequence = filter.snapshot().sequence;
   std::uint32_t faults = 0;
@@ -225,6 +230,31 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
       dropped_logged = shared.telemetry.dropped();
     }
     if (const ControlSnapshot* c = shared.control_status.read()) control = *c;
+    if (now >= next_frames_log) {
+      next_frames_log = now + 1'000'000'000;
+      for (std::size_t b = 0; b < config.motors.buses.size() && b < kMaxBuses; ++b) {
+        const BusSnapshot& c = control.buses[b];
+        BusSnapshot& l = frames_logged[b];
+        const std::string& bus = config.motors.buses[b].name;
+        if (c.rejected_replies != l.rejected_replies) {
+          spdlog::warn(
+              "bus {}: {} motor replies dropped since the last report ({} implausible position "
+              "jumps, the rest undecodable or another motor's), {} since start",
+              bus, c.rejected_replies - l.rejected_replies,
+              c.implausible_jumps - l.implausible_jumps, c.rejected_replies);
+          l.rejected_replies = c.rejected_replies;
+          l.implausible_jumps = c.implausible_jumps;
+        }
+        if (c.foreign_frames != l.foreign_frames && now >= next_foreign_log[b]) {
+          spdlog::info(
+              "bus {}: {} frames on IDs of no motor of ours since the last report ({} "
+              "since start): another device on the bus, or a misconfigured motor",
+              bus, c.foreign_frames - l.foreign_frames, c.foreign_frames);
+          l.foreign_frames = c.foreign_frames;
+          next_foreign_log[b] = now + 60'000'000'000;
+        }
+      }
+    }
     if (control.replay_waiting_bus < 0) {
       replay_wait_logged = false;
     } else if (control.replay_wait_ns >= 2'000'000'000 && !replay_wait_logged) {

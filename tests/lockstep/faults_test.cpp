@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -210,6 +212,98 @@ TEST(CanFaults, AMotorRebootDampsAndTheDaemonStaysDampedAfterIt) {
   EXPECT_NE(why.find("motor 4 silent"), std::string::npos) << why;
   // Back for 2.9 s by the end of the run, and still damped.
   EXPECT_TRUE(window(r, kFaultAt + 0.2, 8.0, SafetyState::Damping).all_in_state) << transitions(r);
+}
+
+// Garbage on the buses from kFaultAt to the end (sim::FrameNoise): corrupted replies, second
+// replies on a motor's IDs with random contents, frames of other devices. What the daemon takes
+// as a joint position must stay the motor's (feedback_error: at most a tick's travel and the
+// plausibility check's slack), and every torque it sends finite.
+Options trotWithNoise(double corrupt, double impostor, double foreign) {
+  Event noise = faultEvent(Event::Kind::CanNoise, 0.0);
+  noise.noise = {corrupt, impostor, foreign};
+  return trotWith(noise);
+}
+
+double worstFeedbackError(const Result& r) {
+  double worst = 0.0;
+  for (const auto& s : r.samples)
+    if (s.t >= kFaultAt - 0.5 && s.state != static_cast<int>(SafetyState::Damping))
+      worst = std::max(worst, s.feedback_error);
+  return worst;
+}
+
+void expectFiniteTorques(const Result& r) {
+  for (const auto& s : r.samples) ASSERT_TRUE(std::isfinite(s.max_torque)) << "t " << s.t;
+}
+
+void printNoise(const char* what, const Result& r) {
+  std::printf(
+      "%s: sent %llu corrupted, %llu impostors, %llu foreign; the daemon dropped %llu "
+      "replies (%llu as implausible jumps), ignored %llu foreign frames; worst joint "
+      "reading %.4f rad off\n",
+      what, static_cast<unsigned long long>(r.noise_corrupted),
+      static_cast<unsigned long long>(r.noise_impostors),
+      static_cast<unsigned long long>(r.noise_foreign),
+      static_cast<unsigned long long>(r.rejected_replies),
+      static_cast<unsigned long long>(r.implausible_jumps),
+      static_cast<unsigned long long>(r.foreign_frames), worstFeedbackError(r));
+}
+
+// 2 % of the replies corrupted: nearly all fail the ID nibble or the status check, and the rest
+// the position's plausibility; a dropped reply is a lost one, which the trot rides through.
+TEST(CanFaults, CorruptedRepliesAreDroppedAndRiddenThrough) {
+  const Result r = run(trotWithNoise(0.02, 0.0, 0.0));
+  printNoise("corrupted replies 2 %", r);
+  expectRodeThrough(r, "corrupted replies 2 %");
+  expectFiniteTorques(r);
+  ASSERT_GT(r.noise_corrupted, 500u);
+  // A corrupted reply that happens to decode to a position within the slack is kept (about 1 in
+  // 20000 here): all but a few are dropped.
+  EXPECT_GE(r.rejected_replies + 5, r.noise_corrupted);
+  EXPECT_LT(worstFeedbackError(r), 0.2);
+}
+
+// 10 % of the replies followed by an impostor's on the same IDs, status and nibble intact: only
+// the jump in position gives it away. Without the check, a reading would be off by radians.
+TEST(CanFaults, ImpostorRepliesOnAMotorsIdsAreCaughtByTheirPositionJump) {
+  const Result r = run(trotWithNoise(0.0, 0.10, 0.0));
+  printNoise("impostor replies 10 %", r);
+  expectRodeThrough(r, "impostor replies 10 %");
+  expectFiniteTorques(r);
+  ASSERT_GT(r.noise_impostors, 3000u);
+  // Some impostors land within the slack of the true position (about 1 %): they pass, harmless.
+  EXPECT_GE(r.implausible_jumps, r.noise_impostors * 95 / 100);
+  EXPECT_LE(r.rejected_replies, r.noise_impostors);
+  EXPECT_LT(worstFeedbackError(r), 0.2);
+}
+
+// A frame of another device after every reply (the traffic doubled): the bus's receive filter
+// (the kernel's on SocketCAN, the endpoint's on udp://) lets only our motors' reply IDs
+// through, so none reaches the motor code, let alone the controller.
+TEST(CanFaults, FramesOnUnknownIdsAreFilteredOutByTheBus) {
+  const Result r = run(trotWithNoise(0.0, 0.0, 1.0));
+  printNoise("foreign frames after every reply", r);
+  expectRodeThrough(r, "foreign frames after every reply");
+  ASSERT_GT(r.noise_foreign, 30000u);
+  EXPECT_EQ(r.foreign_frames, 0u);
+  EXPECT_EQ(r.rejected_replies, 0u);
+  EXPECT_LT(worstFeedbackError(r), 0.1);
+}
+
+// Every reply corrupted: every motor looks silent, and the motor timeout damps the robot, with
+// no corrupted reading on the way.
+TEST(CanFaults, EveryReplyCorruptedDampsOnTheMotorTimeout) {
+  const Result r = run(trotWithNoise(1.0, 0.0, 0.0));
+  printNoise("every reply corrupted", r);
+  std::string why;
+  const double at = dampedAt(r, &why);
+  std::printf("every reply corrupted: DAMPING after %.1f ms (%s)\n", (at - kFaultAt) * 1e3,
+              why.c_str());
+  ASSERT_GE(at, kFaultAt) << transitions(r);
+  EXPECT_LE(at - kFaultAt, 0.0071);
+  EXPECT_NE(why.find("motor timeout"), std::string::npos) << why;
+  expectFiniteTorques(r);
+  EXPECT_LT(worstFeedbackError(r), 0.2);
 }
 
 }  // namespace

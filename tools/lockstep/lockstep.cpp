@@ -186,6 +186,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
   const Event* imu_fault = nullptr;  // the IMU fault in force, if any
   double imu_fault_until = 0.0;
   double loss_until = -1.0;            // when a CanLoss event's loss ends (-1: none pending)
+  double noise_until = -1.0;           // a CanNoise event's end
   double solver_stalled_until = -1.0;  // a SolverStall event's end
   int rebooting_motor = -1;  // a SilenceMotor event's motor that answers again at reboot_at
   double reboot_at = 0.0;
@@ -247,6 +248,11 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
           }
           loss_until = e.duration > 0.0 ? t + e.duration : -1.0;
           break;
+        case Event::Kind::CanNoise:
+          for (std::size_t b = 0; b < simulation.bus_count(); ++b)
+            simulation.set_frame_noise(b, e.noise);
+          noise_until = e.duration > 0.0 ? t + e.duration : -1.0;
+          break;
       }
     }
     if (rebooting_motor >= 0 && t >= reboot_at) {
@@ -256,6 +262,10 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     if (loss_until >= 0.0 && t >= loss_until) {
       for (std::size_t b = 0; b < simulation.bus_count(); ++b) simulation.set_frame_loss(b, 0.0);
       loss_until = -1.0;
+    }
+    if (noise_until >= 0.0 && t >= noise_until) {
+      for (std::size_t b = 0; b < simulation.bus_count(); ++b) simulation.set_frame_noise(b, {});
+      noise_until = -1.0;
     }
     if (imu_fault != nullptr && t >= imu_fault_until) imu_fault = nullptr;
     if (push_until >= 0.0 && t >= push_until) {
@@ -367,6 +377,13 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     q_truth.segment<4>(3) = truth.orientation.coeffs();
     const Eigen::VectorXd qj = simulation.joint_positions();
     for (std::size_t m = 0; m < joint_of_motor.size(); ++m) q_truth[7 + joint_of_motor[m]] = qj[m];
+    for (std::size_t b = 0; b < loop.busCount(); ++b) {
+      can::MotorBus& bus = loop.bus(b);
+      for (std::size_t i = 0; i < bus.motor_count(); ++i)
+        if (bus.feedback(i).count > 0)
+          s.feedback_error = std::max(
+              s.feedback_error, std::abs(bus.feedback(i).joint.position - qj[bus.table_index(i)]));
+    }
     dynamics::forwardKinematics(*model, kin, q_truth);
     for (int f = 0; f < 4; ++f) {
       s.feet[f] = dynamics::updateFramePlacement(*model, kin, foot_frames[f]).p;
@@ -381,6 +398,18 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     s.plan_gain = planner.solver().K().front().cwiseAbs().maxCoeff();
     result.samples.push_back(s);
     if (progress && k % options.progress_every == 0) progress(s);
+  }
+  for (std::size_t b = 0; b < simulation.bus_count(); ++b) {
+    const sim::BusCounters& n = simulation.bus_counters(b);
+    result.noise_corrupted += n.corrupted;
+    result.noise_impostors += n.impostors;
+    result.noise_foreign += n.foreign;
+  }
+  for (std::size_t b = 0; b < loop.busCount(); ++b) {
+    const can::MotorBusCounters& mc = loop.bus(b).counters();
+    result.rejected_replies += mc.rejected();
+    result.implausible_jumps += mc.implausible_jumps;
+    result.foreign_frames += mc.foreign_frames;
   }
   return result;
 }

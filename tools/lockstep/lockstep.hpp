@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "quadmpc/dds/commands.hpp"
+#include "quadmpc/sim/simulation.hpp"
 
 namespace quadmpc::lockstep {
 
@@ -29,7 +30,7 @@ namespace quadmpc::lockstep {
 struct Event {
   // SolverStall: for `duration` the solver neither plans nor publishes (starved by another
   // process on its core, or hung), while the control loop goes on with the policy it has.
-  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault, CanLoss, SolverStall };
+  enum class Kind { Command, Push, SilenceMotor, EStop, ImuFault, CanLoss, CanNoise, SolverStall };
   // ImuFault: for `duration`, the IMU sends nothing (Dropout), repeats its last reading exactly
   // (Freeze: a hung driver), or adds `spike` to its gyro, rad/s, and 10 × spike to its
   // accelerometer, m/s² (Spike).
@@ -49,6 +50,9 @@ struct Event {
   // CanLoss: every bus loses each frame, each way, with this probability, for `duration` (0:
   // for the rest of the run).
   double loss = 0.0;
+  // CanNoise: every bus's replies are corrupted, followed by an impostor or by another device's
+  // frame with these probabilities (sim::FrameNoise), for `duration` (0: the rest of the run).
+  sim::FrameNoise noise;
 };
 
 struct Options {
@@ -98,6 +102,9 @@ struct Sample {
   std::array<Eigen::Vector3d, 4> feet = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, 4> foot_force_z{};  // the simulator's ground force on each foot, z, N
+  // The largest difference between a joint position the daemon took from its motor's reply
+  // and the simulator's (rad, joint side; a reply lags by up to a tick).
+  double feedback_error = 0.0;
 };
 
 struct Result {
@@ -109,6 +116,11 @@ struct Result {
   // CAN frames the daemon sent that the simulator never took (a silent motor's, or datagrams the
   // loopback lost).
   std::uint64_t lost_frames = 0;
+  // Every bus: what the simulator's FrameNoise sent (corrupted replies, impostor replies,
+  // foreign frames), and what the daemon's MotorBus dropped (replies on its IDs, of which
+  // implausible position jumps; frames on no motor's ID).
+  std::uint64_t noise_corrupted = 0, noise_impostors = 0, noise_foreign = 0;
+  std::uint64_t rejected_replies = 0, implausible_jumps = 0, foreign_frames = 0;
   int low_ticks = 0;                          // blackout ticks with the trunk below 0.12 m
   std::vector<std::string> transitions;       // "t: FROM -> TO (reason): text"
   std::vector<std::string> transition_names;  // "FROM -> TO (reason)", the same transitions

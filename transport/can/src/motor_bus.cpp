@@ -1,6 +1,7 @@
 #include "quadmpc/can/motor_bus.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "quadmpc/can/replay_clock.hpp"
 
@@ -28,6 +29,7 @@ MotorBus::MotorBus(const MotorTable& table, std::size_t bus_index, const std::st
     motors_.push_back(m);
     table_indices_.push_back(static_cast<int>(i));
     codecs_.emplace_back(m.ranges, m.reply_format);
+    joint_velocity_limit_.push_back(m.ranges.velocity / std::max(1e-9, std::abs(m.gear_ratio)));
     // CubeMars motors may share their reply ID: one filter for it is enough.
     if (std::find(options.receive_ids.begin(), options.receive_ids.end(), m.master_id) ==
         options.receive_ids.end()) {
@@ -69,15 +71,15 @@ SendResult MotorBus::send_special(SpecialCommand command) noexcept {
   return r;
 }
 
-std::size_t MotorBus::poll_feedback() noexcept {
-  return drain(INT64_MAX);
+std::size_t MotorBus::poll_feedback(std::int64_t now_ns) noexcept {
+  return drain(INT64_MAX, now_ns);
 }
 
 std::size_t MotorBus::poll_feedback_to_clock(std::int64_t target_us) noexcept {
-  return drain(target_us);
+  return drain(target_us, target_us * 1000);
 }
 
-std::size_t MotorBus::drain(std::int64_t stop_at_clock_us) noexcept {
+std::size_t MotorBus::drain(std::int64_t stop_at_clock_us, std::int64_t now_ns) noexcept {
   std::size_t taken = 0;
   bool queue_empty = false;  // the last receive returned less than a full batch
   for (;;) {
@@ -89,7 +91,7 @@ std::size_t MotorBus::drain(std::int64_t stop_at_clock_us) noexcept {
         if (*clock >= stop_at_clock_us) return taken;
         continue;
       }
-      take(f, taken);
+      take(f, now_ns, taken);
     }
     if (queue_empty) return taken;
     // Everything received so far is taken: ask the bus for more.
@@ -100,7 +102,7 @@ std::size_t MotorBus::drain(std::int64_t stop_at_clock_us) noexcept {
   }
 }
 
-void MotorBus::take(const CanFrame& f, std::size_t& taken) noexcept {
+void MotorBus::take(const CanFrame& f, std::int64_t now_ns, std::size_t& taken) noexcept {
   std::size_t k = 0;
   while (k < motors_.size() && !is_reply_of(motors_[k], f)) ++k;
   if (k == motors_.size()) {
@@ -126,9 +128,21 @@ void MotorBus::take(const CanFrame& f, std::size_t& taken) noexcept {
       commanded_enabled_[k] == 0) {
     raw.status = MotorStatus::kDisabled;
   }
-  slots_[k].joint = motor_to_joint(motors_[k], raw);
-  slots_[k].timestamp_ns = f.timestamp_ns;
-  ++slots_[k].count;
+  const MitFeedback joint = motor_to_joint(motors_[k], raw);
+  MotorFeedbackSlot& slot = slots_[k];
+  if (now_ns != kNoPollTime && slot.count > 0 && slot.poll_ns != kNoPollTime) {
+    const double dt_s =
+        static_cast<double>(std::max<std::int64_t>(0, now_ns - slot.poll_ns) + kJumpSlackNs) * 1e-9;
+    if (std::abs(joint.position - slot.joint.position) >
+        joint_velocity_limit_[k] * dt_s + kJumpSlackRad) {
+      ++counters_.implausible_jumps;
+      return;
+    }
+  }
+  slot.joint = joint;
+  slot.timestamp_ns = f.timestamp_ns;
+  slot.poll_ns = now_ns;
+  ++slot.count;
   ++taken;
 }
 

@@ -44,6 +44,9 @@ struct MotorSnapshot {
 struct BusSnapshot {
   std::uint64_t tx_frames = 0, rx_frames = 0;
   std::uint32_t tx_errors = 0, rx_errors = 0, bus_off = 0;
+  // MotorBus: replies on our IDs that were dropped (undecodable, another motor's nibble, an
+  // implausible position jump), of which the jumps; frames on IDs of no motor of ours.
+  std::uint64_t rejected_replies = 0, implausible_jumps = 0, foreign_frames = 0;
 };
 inline constexpr std::size_t kMaxBuses = 8;
 

@@ -154,6 +154,41 @@ void Simulation::log_frame(Bus& bus, const can::CanFrame& frame) {
   bus.log->write(record);
 }
 
+void Simulation::add_noise(Bus& bus, std::size_t& n_replies) {
+  can::CanFrame& reply = replies_[n_replies];
+  if (lose(bus.noise.corrupt)) {
+    for (std::size_t b = 0; b < reply.len; ++b)
+      reply.data[b] = static_cast<std::uint8_t>(loss_rng_() & 0xFF);
+    ++bus.counters.corrupted;
+  }
+  log_frame(bus, reply);
+  ++n_replies;
+  if (lose(bus.noise.impostor) && n_replies < replies_.size()) {
+    can::CanFrame& second = replies_[n_replies];
+    second = reply;
+    // Position, velocity and torque (bytes 1-5); its temperatures are a motor's like ours.
+    for (std::size_t b = 1; b < std::min<std::size_t>(6, second.len); ++b)
+      second.data[b] = static_cast<std::uint8_t>(loss_rng_() & 0xFF);
+    log_frame(bus, replies_[n_replies++]);
+    ++bus.counters.impostors;
+  }
+  if (lose(bus.noise.foreign) && n_replies < replies_.size()) {
+    std::uint32_t id = 0;
+    bool ours = true;
+    while (ours) {
+      id = static_cast<std::uint32_t>(loss_rng_() % (can::kStandardIdMask + 1));
+      ours = false;
+      for (std::size_t index : bus.motors)
+        ours = ours || id == motors_[index].table.master_id || id == motors_[index].table.can_id;
+    }
+    std::uint8_t bytes[8];
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(loss_rng_() & 0xFF);
+    replies_[n_replies] = can::make_classic_frame(id, bytes);
+    log_frame(bus, replies_[n_replies++]);
+    ++bus.counters.foreign;
+  }
+}
+
 std::size_t Simulation::serve_buses() {
   std::size_t total = 0;
   const double now = time();
@@ -180,8 +215,7 @@ std::size_t Simulation::serve_buses() {
             ++bus.counters.dropped_out;
             continue;
           }
-          log_frame(bus, replies_[n_replies]);
-          ++n_replies;
+          add_noise(bus, n_replies);
         }
       }
       const can::SendResult sent = bus.bus->send({replies_.data(), n_replies});
@@ -344,6 +378,13 @@ void Simulation::set_motor_temperatures(std::size_t motor, std::optional<double>
   can::MotorEmulator& emulator = motors_.at(motor).emulator;
   emulator.set_temperatures(rotor_c.value_or(emulator.rotor_temperature_c()),
                             mos_c.value_or(emulator.mos_temperature_c()));
+}
+
+void Simulation::set_frame_noise(std::size_t bus, const FrameNoise& noise) {
+  for (const double p : {noise.corrupt, noise.impostor, noise.foreign})
+    if (!(p >= 0.0 && p <= 1.0))
+      throw std::invalid_argument("frame noise probabilities must be within [0, 1]");
+  buses_.at(bus).noise = noise;
 }
 
 void Simulation::set_frame_loss(std::size_t bus, double probability) {

@@ -16,10 +16,14 @@
 
 namespace quadmpc::can {
 
+// The caller's time is unknown (poll_feedback without one): no plausibility check.
+inline constexpr std::int64_t kNoPollTime = INT64_MIN;
+
 struct MotorFeedbackSlot {
-  MitFeedback joint;              // newest feedback, in joint units
-  std::int64_t timestamp_ns = 0;  // its receive time (CLOCK_MONOTONIC), 0 before the first
-  std::uint64_t count = 0;        // feedback frames received so far
+  MitFeedback joint;                   // newest feedback, in joint units
+  std::int64_t timestamp_ns = 0;       // its receive time (CLOCK_MONOTONIC), 0 before the first
+  std::uint64_t count = 0;             // feedback frames received so far
+  std::int64_t poll_ns = kNoPollTime;  // the caller's time of the poll that took it
 };
 
 struct MotorBusCounters {
@@ -29,7 +33,20 @@ struct MotorBusCounters {
   // On a CubeMars reply ID of ours, but byte 0 is none of our drivers' IDs (or no byte 0).
   std::uint64_t unknown_driver_id = 0;
   std::uint64_t replay_clock_frames = 0;  // replay clock frames taken (replay_clock.hpp)
+  // Decodable replies whose position is farther from the motor's previous one than it can
+  // move in the time between them: a corrupted payload that passed the ID and status checks.
+  std::uint64_t implausible_jumps = 0;
+  // Every reply on one of our IDs that was dropped (the three above it and implausible jumps).
+  std::uint64_t rejected() const {
+    return bad_feedback + id_mismatch + unknown_driver_id + implausible_jumps;
+  }
 };
+
+// The slack of the plausibility check: a reply may be this much farther (joint rad) than the
+// motor's velocity range allows over the time between two polls, plus two polls' worth of time
+// (a reply taken late and the next one early), for quantization and for the reply's own age.
+inline constexpr double kJumpSlackRad = 0.05;
+inline constexpr std::int64_t kJumpSlackNs = 2'000'000;
 
 struct MotorBusOptions {
   // Take replay clock frames (replay_clock.hpp) too: the bus's kernel filter lets them in.
@@ -72,11 +89,17 @@ class MotorBus {
   // (and before either). For CubeMars motors this is the status their feedback reports.
   bool commanded_enabled(std::size_t k) const noexcept { return commanded_enabled_[k] != 0; }
   // Drains pending frames into the feedback slots; returns how many feedback frames it took.
-  std::size_t poll_feedback() noexcept;
+  // now_ns is the caller's clock (the control loop's tick time). With it, a reply that jumps
+  // farther than its motor can move (its velocity range, joint side, times the time since the
+  // previous reply was taken, plus the slack above) is dropped and counted: a corrupted
+  // payload must not reach the controller as a position. A motor whose every reply is dropped
+  // looks silent, and the motor timeout then damps the robot.
+  std::size_t poll_feedback(std::int64_t now_ns = kNoPollTime) noexcept;
   // Replay on the log's time: takes pending frames in order up to and including the first
   // replay clock frame at or after log time target_us, and keeps the frames behind it for the
   // next call. So every frame stamped before a tick's time, and none after, is in the slots
-  // when the tick runs. Returns how many feedback frames it took.
+  // when the tick runs. The plausibility check runs on that time. Returns how many feedback
+  // frames it took.
   std::size_t poll_feedback_to_clock(std::int64_t target_us) noexcept;
   // The newest replay clock frame's log time, kNoReplayClock before the first.
   std::int64_t replay_clock_us() const noexcept { return replay_clock_us_; }
@@ -96,8 +119,9 @@ class MotorBus {
   std::vector<CanFrame> tx_;
   std::vector<std::size_t> tx_motor_;  // send_special: the motor of each frame in tx_
   std::vector<std::uint8_t> commanded_enabled_;
-  std::size_t drain(std::int64_t stop_at_clock_us) noexcept;
-  void take(const CanFrame& f, std::size_t& taken) noexcept;
+  std::size_t drain(std::int64_t stop_at_clock_us, std::int64_t now_ns) noexcept;
+  void take(const CanFrame& f, std::int64_t now_ns, std::size_t& taken) noexcept;
+  std::vector<double> joint_velocity_limit_;  // per motor: its velocity range, joint side
 
   std::vector<CanFrame> rx_;
   std::size_t rx_next_ = 0, rx_end_ = 0;  // rx_[rx_next_, rx_end_): received, not yet taken

@@ -54,6 +54,24 @@ struct BusCounters {
   std::uint64_t dropped_in = 0;     // received frames discarded by the loss model
   std::uint64_t dropped_out = 0;    // replies discarded by the loss model
   std::uint64_t send_failures = 0;  // replies the bus did not take
+  std::uint64_t corrupted = 0;      // replies sent with a random payload (FrameNoise)
+  std::uint64_t foreign = 0;        // frames on IDs of no motor, sent (FrameNoise)
+  std::uint64_t impostors = 0;      // second replies on a motor's IDs (FrameNoise)
+};
+
+// What a noisy bus does to the motors' side of the traffic besides losing it, per reply with
+// these probabilities:
+// - corrupt: its 8 payload bytes replaced by random ones (a driver's firmware fault, or a bit
+//   error past the CRC); most then fail the ID nibble or status check;
+// - impostor: a second reply after it on the same ID, with its byte 0 (status and ID nibble)
+//   and temperatures but random position, velocity and torque: another motor configured with
+//   the same IDs. Only the position's plausibility can tell it apart;
+// - foreign: a frame of another device after it (a random standard ID that no motor of the bus
+//   uses, random payload).
+struct FrameNoise {
+  double corrupt = 0.0;
+  double impostor = 0.0;
+  double foreign = 0.0;
 };
 
 class Simulation {
@@ -104,7 +122,8 @@ class Simulation {
   // and above the emulator's limits the motor raises its over-temperature error.
   void set_motor_temperatures(std::size_t motor, std::optional<double> rotor_c,
                               std::optional<double> mos_c);
-  void set_frame_loss(std::size_t bus, double probability);  // each way, independently
+  void set_frame_loss(std::size_t bus, double probability);        // each way, independently
+  void set_frame_noise(std::size_t bus, const FrameNoise& noise);  // probabilities in [0, 1]
 
   // Writes every frame received and sent, per bus, to directory/<bus name>.log in candump -l
   // format, stamped epoch_s + simulated time.
@@ -133,6 +152,7 @@ class Simulation {
     std::unique_ptr<can::CanBus> bus;
     std::vector<std::size_t> motors;  // indices into motors_
     double loss = 0.0;
+    FrameNoise noise;
     BusCounters counters;
     std::unique_ptr<std::ofstream> log_file;
     std::unique_ptr<can::CandumpWriter> log;
@@ -140,6 +160,9 @@ class Simulation {
 
   can::MotorTruth truth(const Motor& motor) const;
   bool lose(double probability);
+  // Corrupts, duplicates or follows the reply replies_[n_replies] by another device's frame, as
+  // bus.noise says; logs and counts what it sends (n_replies moves past it).
+  void add_noise(Bus& bus, std::size_t& n_replies);
   void log_frame(Bus& bus, const can::CanFrame& frame);
   ImuReading compute_imu() const;
 
@@ -161,7 +184,8 @@ class Simulation {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   double log_epoch_s_ = 0.0;
   std::array<can::CanFrame, 64> inbox_{};
-  std::array<can::CanFrame, 64> replies_{};
+  // A reply each for every motor of the bus, its duplicate and a foreign frame after it.
+  std::array<can::CanFrame, 256> replies_{};
 };
 
 }  // namespace quadmpc::sim

@@ -1,5 +1,7 @@
-// The replay clock (transport/can replay_clock.hpp): its frame, the clock frames a log gets
-// (with_replay_clock), and MotorBus taking frames up to a clock frame and keeping the rest.
+// What MotorBus takes as feedback: the replay clock (replay_clock.hpp: its frame, the clock
+// frames a log gets from with_replay_clock, the bus taking frames up to a clock frame and
+// keeping the rest), and the plausibility check that drops replies jumping farther than their
+// motor can move.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -119,9 +121,9 @@ motors:
   - {joint: FL_hip_joint, bus: FL, can_id: 1, master_id: 0x11, model: DM-J8009}
 )";
 
-class MotorBusOnTheReplayClock : public ::testing::Test {
+class MotorBusFeedback : public ::testing::Test {
  protected:
-  MotorBusOnTheReplayClock()
+  MotorBusFeedback()
       : table_(parse_motor_table(kTable)),
         spec_(test::new_udp_spec()),
         codec_(table_.motors[0].ranges) {}
@@ -147,7 +149,7 @@ class MotorBusOnTheReplayClock : public ::testing::Test {
   DamiaoMitCodec codec_;
 };
 
-TEST_F(MotorBusOnTheReplayClock, TakesFramesUpToTheClockFrameAndKeepsTheRestInOrder) {
+TEST_F(MotorBusFeedback, TakesFramesUpToTheClockFrameAndKeepsTheRestInOrder) {
   MotorBus bus(table_, 0, spec_,
                MotorBusOptions{.replay_clock = true, .receive_buffer_bytes = 1 << 20});
   auto motors = open_can_bus(spec_);
@@ -175,7 +177,7 @@ TEST_F(MotorBusOnTheReplayClock, TakesFramesUpToTheClockFrameAndKeepsTheRestInOr
   EXPECT_EQ(bus.counters().foreign_frames, 0u);
 }
 
-TEST_F(MotorBusOnTheReplayClock, ABusNotAskedForTheClockFiltersItsFramesOut) {
+TEST_F(MotorBusFeedback, ABusNotAskedForTheClockFiltersItsFramesOut) {
   MotorBus bus(table_, 0, spec_);
   auto motors = open_can_bus(spec_);
   send(*motors, {reply(0.1), make_replay_clock_frame(1000), reply(0.2)});
@@ -183,6 +185,37 @@ TEST_F(MotorBusOnTheReplayClock, ABusNotAskedForTheClockFiltersItsFramesOut) {
   EXPECT_EQ(bus.replay_clock_us(), kNoReplayClock);
   EXPECT_EQ(bus.counters().replay_clock_frames, 0u);
   EXPECT_NEAR(bus.feedback(0).joint.position, 0.2, 1e-3);
+}
+
+// DM-J8009's velocity range is 45 rad/s: between two polls 10 ms apart a reply may be up to
+// 45 * (0.010 + 0.002) + 0.05 = 0.59 rad from the one before it.
+TEST_F(MotorBusFeedback, DropsAReplyThatJumpsFartherThanItsMotorCanMove) {
+  MotorBus bus(table_, 0, spec_);
+  auto motors = open_can_bus(spec_);
+  const std::int64_t t0 = 1'000'000'000;
+  send(*motors, {reply(0.10)});
+  ASSERT_EQ(bus.poll_feedback(t0), 1u);
+  send(*motors, {reply(0.65)});  // 0.55 rad in 10 ms: within reach
+  ASSERT_EQ(bus.poll_feedback(t0 + 10'000'000), 1u);
+  EXPECT_NEAR(bus.feedback(0).joint.position, 0.65, 1e-3);
+  send(*motors, {reply(1.30), reply(0.66)});  // 0.65 rad in 10 ms: not; the true one after it is
+  {
+    quadmpc::test::AllocationScope scope;
+    EXPECT_EQ(bus.poll_feedback(t0 + 20'000'000), 1u);
+    EXPECT_EQ(scope.allocations(), 0u);
+  }
+  EXPECT_NEAR(bus.feedback(0).joint.position, 0.66, 1e-3);
+  EXPECT_EQ(bus.counters().implausible_jumps, 1u);
+  EXPECT_EQ(bus.counters().rejected(), 1u);
+  // After a second's silence the motor may be anywhere within reach of 45 rad/s: taken.
+  send(*motors, {reply(-3.0)});
+  EXPECT_EQ(bus.poll_feedback(t0 + 1'020'000'000), 1u);
+  EXPECT_NEAR(bus.feedback(0).joint.position, -3.0, 1e-3);
+  // Without the caller's time there is nothing to check against.
+  send(*motors, {reply(3.0)});
+  EXPECT_EQ(bus.poll_feedback(), 1u);
+  EXPECT_EQ(bus.counters().implausible_jumps, 1u);
+  EXPECT_EQ(bus.feedback(0).count, 5u);
 }
 
 }  // namespace
