@@ -36,6 +36,7 @@ find_library(QUADMPC_SYSTEMD_LIBRARY systemd REQUIRED)
 add_library(quadmpc_daemon_app STATIC
   src/config_file_watch.cpp
   src/control_loop.cpp
+  src/daemon_thread.cpp
   src/io_thread.cpp
   src/mpc_planner.cpp
   src/solver_thread.cpp

@@ -20,6 +20,7 @@
 
 #include "quadmpc/daemon/daemon_config.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
+#include "quadmpc/daemon/daemon_thread.hpp"
 #include "quadmpc/daemon/mpc_planner.hpp"
 #include "quadmpc/dynamics/urdf.hpp"
 
@@ -165,6 +166,14 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  // Before any thread starts: the libraries' threads (spdlog's, Cyclone DDS's) get a stack of
+  // the configured size instead of glibc's 8 MB, all of it resident under mlockall.
+  try {
+    quadmpc::daemon::setDefaultThreadStack(config.threads.library_stack_kb);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "quadmpcd: %s\n", e.what());
+    return 1;
+  }
   // Asynchronous logging: the threads that log never wait for the terminal.
   spdlog::init_thread_pool(8192, 1);
   auto logger = std::make_shared<spdlog::async_logger>(
@@ -213,7 +222,8 @@ int main(int argc, char** argv) {
     }
 
     std::atomic<bool> io_failed{false};
-    std::thread io([&] {
+    using quadmpc::daemon::DaemonThread;
+    DaemonThread io("qmpc-io", config.threads.io.stack_kb, [&] {
       if (const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.io);
           !failed.empty())
         spdlog::warn("I/O thread scheduling not applied: {}", failed);
@@ -229,15 +239,22 @@ int main(int argc, char** argv) {
     });
     while (!shared->io_ready.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
 
-    std::thread solver;
+    DaemonThread solver;
     if (!replay)
-      solver = std::thread([&] {
+      solver = DaemonThread("qmpc-solver", config.threads.solver.stack_kb, [&] {
         if (const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.solver);
             !failed.empty())
           spdlog::warn("solver thread scheduling not applied: {}", failed);
+        // The OpenMP team starts at the solver's first parallel region, from this thread, and
+        // runs the solver's code: it gets the solver's stack (unless OMP_STACKSIZE says).
+        try {
+          quadmpc::daemon::setDefaultThreadStack(config.threads.solver.stack_kb);
+        } catch (const std::exception& e) {
+          spdlog::warn("the OpenMP team keeps the libraries' stack size: {}", e.what());
+        }
         quadmpc::daemon::runSolverThread(config, model_ptr, *shared);
       });
-    std::thread control([&] {
+    DaemonThread control("qmpc-control", config.threads.control.stack_kb, [&] {
       const auto failed = quadmpc::daemon::applyThreadScheduling(config.threads.control);
       if (!failed.empty()) {
         spdlog::warn("control thread runs without real-time scheduling: {}", failed);

@@ -158,9 +158,11 @@ estimator:
   foot_height_noise: 0.005    # m, a stance foot on the ground; default 0.012*L
 
 threads:                      # priority: SCHED_FIFO 1..99, 0 = normal; cpu: -1 = any
-  control: {priority: 80, cpu: 1}  # the 1 kHz loop; the log says when it cannot get these
-  io: {priority: 40, cpu: 0}       # DDS (the IMU arrives here), logging, watchdog
-  solver: {priority: 60, cpu: 1}   # the MPC at solver.rate_hz; shares a core with control
+  # stack_kb: 64..65536, the thread's stack; resident in full under lock_memory
+  control: {priority: 80, cpu: 1, stack_kb: 256}  # the 1 kHz loop; the log says when it cannot get these
+  io: {priority: 40, cpu: 0, stack_kb: 512}       # DDS (the IMU arrives here), logging, watchdog
+  solver: {priority: 60, cpu: 1, stack_kb: 1024}  # the MPC at solver.rate_hz, and its OpenMP team
+  library_stack_kb: 256       # 64..65536, threads of Cyclone DDS and spdlog
   lock_memory: true           # mlockall(MCL_CURRENT | MCL_FUTURE); logged when refused
 
 telemetry:

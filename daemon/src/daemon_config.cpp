@@ -397,11 +397,13 @@ void parseDaemonSections(const YAML::Node& root, const std::string& file, Daemon
       Section ts(s.child(name), std::string("threads.") + name, file, errors);
       ts.integer("priority", t.priority, 0, 99);
       ts.integer("cpu", t.cpu, -1, 1023);
+      ts.integer("stack_kb", t.stack_kb, 64, 65536);
       ts.rejectUnknown();
     };
     thread("control", c.threads.control);
     thread("io", c.threads.io);
     thread("solver", c.threads.solver);
+    s.integer("library_stack_kb", c.threads.library_stack_kb, 64, 65536);
     s.boolean("lock_memory", c.threads.lock_memory);
     s.rejectUnknown();
   }

@@ -35,6 +35,10 @@ quadmpc_add_gtest(daemon_solver_pacing_test SOURCES solver_pacing_test.cpp
 quadmpc_add_gtest(daemon_cli_test SOURCES daemon_cli_test.cpp LABELS integration TIMEOUT 120)
 target_compile_definitions(daemon_cli_test PRIVATE QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>")
 add_dependencies(daemon_cli_test quadmpcd)
+quadmpc_add_gtest(daemon_footprint_test SOURCES daemon_footprint_test.cpp LABELS integration
+  TIMEOUT 120)
+target_compile_definitions(daemon_footprint_test PRIVATE QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>")
+add_dependencies(daemon_footprint_test quadmpcd)
 quadmpc_add_gtest(daemon_security_cli_test
   SOURCES daemon_security_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/security/support/keystore.cpp
   LABELS integration TIMEOUT 120)

@@ -63,6 +63,7 @@ class Child {
     }
     return exit_;
   }
+  pid_t pid() const { return pid_; }
   std::string output() const {
     std::ifstream in(log_);
     std::stringstream s;

@@ -418,6 +418,28 @@ TEST(DaemonConfig, SolverMethodAndConstraintOptionsAreValidated) {
             std::string::npos);
 }
 
+// Thread stacks: the defaults, a setting, and sizes out of range (64 kB .. 64 MB) refused by
+// name.
+TEST(DaemonConfig, ThreadStacksHaveDefaultsAndARange) {
+  const auto path = test::source_path("config/q12.yaml");
+  const DaemonConfig c = loadDaemonConfig(path);
+  EXPECT_EQ(c.threads.control.stack_kb, 256);
+  EXPECT_EQ(c.threads.io.stack_kb, 512);
+  EXPECT_EQ(c.threads.solver.stack_kb, 1024);
+  EXPECT_EQ(c.threads.library_stack_kb, 256);
+  EXPECT_EQ(loadDaemonConfig(path, {}, {"threads.solver.stack_kb=2048"}).threads.solver.stack_kb,
+            2048);
+  for (const char* setting : {"threads.control.stack_kb=8", "threads.library_stack_kb=100000"}) {
+    try {
+      loadDaemonConfig(path, {}, {setting});
+      ADD_FAILURE() << setting << " was accepted";
+    } catch (const DaemonConfigError& e) {
+      const std::string key = std::string(setting).substr(0, std::string(setting).find('='));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
 // solver.parallel_riccati (issue 17): auto by default, on and off, anything else refused.
 TEST(DaemonConfig, ParallelRiccatiIsAutoOnOrOff) {
   const auto path = test::source_path("config/q12.yaml");

@@ -142,14 +142,21 @@ struct EstimatorSettings {
 };
 
 struct ThreadConfig {
-  int priority = 0;  // SCHED_FIFO priority 1..99; 0: normal scheduling
-  int cpu = -1;      // CPU to pin to; -1: any
+  int priority = 0;    // SCHED_FIFO priority 1..99; 0: normal scheduling
+  int cpu = -1;        // CPU to pin to; -1: any
+  int stack_kb = 256;  // its stack (daemon/README.md "Threads and memory")
 };
 
+// Under mlockall every page of every thread's stack is resident, and glibc's default stack is
+// 8 MB: with 12 threads that was 88 of quadmpcd's 142 MB. The deepest stack measured (the I/O
+// thread, trotting) touched 32 kB.
 struct ThreadsConfig {
-  ThreadConfig control{80, -1};
-  ThreadConfig io{0, -1};
-  ThreadConfig solver{60, -1};
+  ThreadConfig control{80, -1, 256};
+  ThreadConfig io{0, -1, 512};
+  // Also the stack of its OpenMP team (solver.threads > 1), which runs the same code.
+  ThreadConfig solver{60, -1, 1024};
+  // Threads the libraries start: Cyclone DDS's (6), spdlog's (2).
+  int library_stack_kb = 256;
   bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE)
 };
 
