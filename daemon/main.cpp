@@ -6,8 +6,10 @@
 #include <spdlog/spdlog.h>
 #include <sys/mman.h>
 #include <systemd/sd-daemon.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -60,11 +62,20 @@ void onSignal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Before the first OpenMP region: the solver's idle team members sleep instead of spinning
-  // (libgomp spins for a while by default). They run at the solver's SCHED_FIFO priority, so a
-  // spinning one would hold off the I/O thread on its CPU; the parallel backward pass spins on
-  // its own barriers only while it works. An operator's own setting is kept.
-  ::setenv("OMP_WAIT_POLICY", "passive", 0);
+  // The solver's idle OpenMP team members must sleep, not spin: they run at the solver's
+  // SCHED_FIFO priority, and a spinning one holds off the I/O thread on its CPU (the parallel
+  // backward pass spins on its own barriers only while it works). libgomp reads
+  // OMP_WAIT_POLICY once, when it is loaded, before main: setting it here would change
+  // nothing (measured: an idle member spun through every 2 ms pause between regions). So the
+  // daemon runs itself again with it set, unless the operator set it.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    ::setenv("OMP_WAIT_POLICY", "passive", 1);
+    ::execv("/proc/self/exe", argv);
+    std::fprintf(stderr,
+                 "quadmpcd: cannot run itself again with OMP_WAIT_POLICY=passive (%s): "
+                 "idle solver threads may spin\n",
+                 std::strerror(errno));
+  }
   std::string config_path, log_level = "info";
   bool check = false, replay = false, log_clock = false;
   std::string replay_clock;

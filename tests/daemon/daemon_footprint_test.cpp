@@ -1,12 +1,14 @@
-// quadmpcd's memory as a process (issue 18, "the locked footprint"): every thread runs on a
-// stack of the configured size rather than glibc's 8 MB, and under mlockall the whole process
-// stays within 64 MB resident (it was 142 MB with 12 threads of 8 MB stacks).
+// quadmpcd's memory and environment as a process (issue 18, "the locked footprint"): every
+// thread runs on a stack of the configured size rather than glibc's 8 MB, and under mlockall the
+// whole process stays within 64 MB resident (it was 142 MB with 12 threads of 8 MB stacks).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -66,8 +68,10 @@ long statusKb(pid_t pid, const std::string& key) {
   return -1;
 }
 
-TEST(QuadmpcdFootprint, ThreadsRunOnTheirConfiguredStacksAndTheLockedProcessFitsIn64MB) {
-  const int base = 45600 + static_cast<int>(::getpid() % 500) * 4;
+// A daemon on udp:// buses nobody answers (it stays in OFF with every thread running), started
+// with the test's environment; `ports` keeps concurrent tests apart.
+std::unique_ptr<Child> startDaemon(int ports, const std::string& tag) {
+  const int base = ports + static_cast<int>(::getpid() % 500) * 4;
   std::vector<std::string> argv = {
       QUADMPCD_PROGRAM, "--config", quadmpc::test::source_path("config/q12.yaml"), "--set",
       "telemetry.dds_domain=" + std::to_string(quadmpc::test::lockFreeDomain())};
@@ -77,12 +81,48 @@ TEST(QuadmpcdFootprint, ThreadsRunOnTheirConfiguredStacksAndTheLockedProcessFits
     argv.push_back(std::string(bus) + "=udp://127.0.0.1:" + std::to_string(port++));
   }
   const auto log =
-      fs::temp_directory_path() / ("quadmpcd-footprint-" + std::to_string(::getpid()) + ".log");
-  Child daemon(argv, log.string());
+      fs::temp_directory_path() / ("quadmpcd-" + tag + "-" + std::to_string(::getpid()) + ".log");
+  auto daemon = std::make_unique<Child>(argv, log.string());
   const auto end = std::chrono::steady_clock::now() + 30s;
-  while (daemon.output().find("] ready") == std::string::npos &&
+  while (daemon->output().find("] ready") == std::string::npos &&
          std::chrono::steady_clock::now() < end)
     std::this_thread::sleep_for(20ms);
+  return daemon;
+}
+
+std::string environmentOf(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/environ");
+  std::string env((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (char& c : env)
+    if (c == '\0') c = '\n';
+  return "\n" + env;
+}
+
+// libgomp reads OMP_WAIT_POLICY when it is loaded: the daemon runs itself again with it set
+// (passive: idle solver threads sleep), and keeps an operator's own value.
+TEST(QuadmpcdEnvironment, RunsWithIdleOpenMpThreadsSleepingUnlessTheOperatorSaysOtherwise) {
+  ::unsetenv("OMP_WAIT_POLICY");
+  {
+    const auto daemon = startDaemon(45700, "omp-unset");
+    ASSERT_NE(daemon->output().find("] ready"), std::string::npos) << daemon->output();
+    EXPECT_NE(environmentOf(daemon->pid()).find("\nOMP_WAIT_POLICY=passive\n"), std::string::npos);
+    daemon->signal(SIGTERM);
+    EXPECT_EQ(daemon->wait(30s), 0) << daemon->output();
+  }
+  ::setenv("OMP_WAIT_POLICY", "active", 1);
+  {
+    const auto daemon = startDaemon(45800, "omp-active");
+    ASSERT_NE(daemon->output().find("] ready"), std::string::npos) << daemon->output();
+    EXPECT_NE(environmentOf(daemon->pid()).find("\nOMP_WAIT_POLICY=active\n"), std::string::npos);
+    daemon->signal(SIGTERM);
+    EXPECT_EQ(daemon->wait(30s), 0) << daemon->output();
+  }
+  ::unsetenv("OMP_WAIT_POLICY");
+}
+
+TEST(QuadmpcdFootprint, ThreadsRunOnTheirConfiguredStacksAndTheLockedProcessFitsIn64MB) {
+  const auto daemon_ptr = startDaemon(45600, "footprint");
+  Child& daemon = *daemon_ptr;
   ASSERT_NE(daemon.output().find("] ready"), std::string::npos) << daemon.output();
   std::this_thread::sleep_for(1s);  // the solver has built its problem and solved
 
