@@ -34,6 +34,7 @@ quadmpc_target_defaults(quadmpc_daemon_config)
 find_package(Threads REQUIRED)
 find_library(QUADMPC_SYSTEMD_LIBRARY systemd REQUIRED)
 add_library(quadmpc_daemon_app STATIC
+  src/command_log.cpp
   src/config_file_watch.cpp
   src/control_loop.cpp
   src/daemon_thread.cpp

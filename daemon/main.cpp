@@ -290,6 +290,8 @@ int main(int argc, char** argv) {
     if (solver.joinable()) solver.join();
     spdlog::info("motors disabled");
     io.join();
+    if (const auto dropped = spdlog::thread_pool()->overrun_counter(); dropped > 0)
+      spdlog::warn("log: {} messages dropped while its queue was full", dropped);
     spdlog::info("stopped");
     spdlog::shutdown();
     return io_failed.load() ? 1 : 0;

@@ -319,6 +319,7 @@ void ControlLoop::run() {
   if (log_clock_) {
     runOnLogClock();
     stats_.state = core_.safety().state();
+    copyBusCounters(stats_);
     shared_.control_status.publish(stats_);
     shared_.stopped.store(true);
     return;
@@ -360,6 +361,7 @@ void ControlLoop::run() {
   }
   motors_enabled_ = false;
   stats_.state = core_.safety().state();
+  copyBusCounters(stats_);  // with the disable frames: the I/O thread reports the final counts
   shared_.control_status.publish(stats_);
   shared_.stopped.store(true);
 }

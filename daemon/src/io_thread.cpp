@@ -8,6 +8,7 @@
 #include <cmath>
 #include <thread>
 
+#include "quadmpc/daemon/command_log.hpp"
 #include "quadmpc/daemon/config_file_watch.hpp"
 #include "quadmpc/daemon/daemon_runtime.hpp"
 #include "quadmpc/daemon/telemetry_recorder.hpp"
@@ -170,6 +171,7 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   }
 
   ConfigFileWatch config_watch(config.path);
+  CommandLog command_log;
   auto next_config_check = std::chrono::steady_clock::now();
   while (!shared.stopped.load()) {
     if (std::chrono::steady_clock::now() >= next_config_check) {
@@ -181,12 +183,11 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
     if (filter.snapshot().sequence != seen_sequence) {
       seen_sequence = filter.snapshot().sequence;
       const auto& c = filter.snapshot();
-      spdlog::info("command: mode {} gait {} v ({:.2f}, {:.2f}, {:.2f}) e-stop {}",
-                   dds::to_string(c.gait.mode), dds::to_string(c.gait.gait), c.velocity.vx,
-                   c.velocity.vy, c.velocity.yaw_rate, c.estop_latched ? "latched" : "clear");
+      if (const auto line = command_log.accepted(c, now)) spdlog::info("{}", *line);
       shared.commands.publish(c);
       shared.solver_commands.publish(c);
     }
+    if (const auto line = command_log.poll(now)) spdlog::info("{}", *line);
     if (const auto sample = imu.poll()) {
       ImuMail& m = shared.imu.writeSlot();
       m.stamp_ns = now;
@@ -393,6 +394,15 @@ void runIoThread(const DaemonConfig& config, const dynamics::Model& model, Share
   }
   // A last status with the final state (motors disabled) for whoever listens.
   if (const ControlSnapshot* c = shared.control_status.read()) control = *c;
+  // And the buses' totals in the log: a soak compares them with the other end's.
+  for (std::size_t b = 0; b < config.motors.buses.size() && b < kMaxBuses; ++b) {
+    const BusSnapshot& c = control.buses[b];
+    spdlog::info(
+        "bus {}: {} frames sent, {} received; {} send errors, {} receive errors, {} motor "
+        "replies dropped",
+        config.motors.buses[b].name, c.tx_frames, c.rx_frames, c.tx_errors, c.rx_errors,
+        c.rejected_replies);
+  }
   report.stamp_ns = dds::monotonic_now_ns();
   report.mode = statusMode(control.state, faults);
   report.fault_mask = faults;

@@ -13,6 +13,7 @@ quadmpc_add_gtest(daemon_telemetry_recorder_test SOURCES telemetry_recorder_test
   LIBS quadmpc_daemon_app)
 quadmpc_add_gtest(daemon_config_file_watch_test SOURCES config_file_watch_test.cpp
   LIBS quadmpc_daemon_app)
+quadmpc_add_gtest(daemon_command_log_test SOURCES command_log_test.cpp LIBS quadmpc_daemon_app)
 quadmpc_add_gtest(daemon_gait_scheduler_test SOURCES gait_scheduler_test.cpp
   LIBS quadmpc_daemon_core)
 quadmpc_add_gtest(daemon_gait_planning_test SOURCES gait_planning_test.cpp
@@ -50,9 +51,12 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # A process test of quadmpcd with quadmpc-sim (daemon_sim_session.hpp): the three programs'
   # paths compiled in, built before it runs, one test at a time.
   function(quadmpc_add_daemon_sim_test name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;DEFINITIONS" ${ARGN})
+    cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LABELS;DEFINITIONS" ${ARGN})
+    if(NOT ARG_TIMEOUT)
+      set(ARG_TIMEOUT 240)
+    endif()
     quadmpc_add_gtest(${name} SOURCES ${ARG_SOURCES}
-      LIBS quadmpc::dds Eigen3::Eigen yaml-cpp LABELS ${ARG_LABELS} TIMEOUT 240 SERIAL)
+      LIBS quadmpc::dds Eigen3::Eigen yaml-cpp LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT} SERIAL)
     target_compile_definitions(${name} PRIVATE ${ARG_DEFINITIONS}
       QUADMPCD_PROGRAM="$<TARGET_FILE:quadmpcd>"
       QUADMPC_SIM_PROGRAM="$<TARGET_FILE:quadmpc-sim>"
@@ -69,6 +73,9 @@ if(TARGET quadmpc-sim AND TARGET quadmpc-ctl)
   # The daemon's process stopped and continued (issue 18).
   quadmpc_add_daemon_sim_test(daemon_sim_sigstop_test SOURCES daemon_sim_sigstop_test.cpp
     LABELS sim)
+  # 15 minutes of the real processes (label soak, outside the default run: tools/soak).
+  quadmpc_add_daemon_sim_test(daemon_sim_soak_test SOURCES daemon_sim_soak_test.cpp LABELS soak
+    TIMEOUT 1500)
   # The config file edited while the daemon runs (issue 18).
   quadmpc_add_daemon_sim_test(daemon_sim_config_change_test
     SOURCES daemon_sim_config_change_test.cpp LABELS sim)

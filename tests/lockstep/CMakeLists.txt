@@ -21,6 +21,11 @@ if(TARGET quadmpc_lockstep)
   quadmpc_add_gtest(lockstep_faults_test SOURCES faults_test.cpp
     LIBS quadmpc_lockstep LABELS "faults;integration" TIMEOUT 300)
 endif()
+# An hour of simulated gaits, turns and pushes (label soak, outside the default run: tools/soak).
+if(TARGET quadmpc_lockstep)
+  quadmpc_add_gtest(lockstep_soak_test SOURCES soak_test.cpp
+    LIBS quadmpc_lockstep quadmpc_daemon_app LABELS soak TIMEOUT 5400)
+endif()
 # ProxDDP as the MPC beside Box-FDDP on a slippery floor (issue 16).
 if(TARGET quadmpc_lockstep)
   quadmpc_add_gtest(lockstep_proxddp_test SOURCES proxddp_test.cpp

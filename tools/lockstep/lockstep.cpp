@@ -202,8 +202,16 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     for (int j = 0; j < model->nj(); ++j)
       if (model->joint_names[j] == m.joint) joint_of_motor.push_back(j);
   }
+  std::uint64_t loop_start = 0;  // allocations before this iteration (Options::allocation_count)
+  bool loop_counted = false;
   for (int k = 0; k < ticks; ++k) {
     const double t = k * dt;
+    if (options.allocation_count) {
+      const std::uint64_t now_count = options.allocation_count();
+      if (loop_counted) result.loop_allocations += now_count - loop_start;
+      loop_start = now_count;
+      loop_counted = t >= options.allocation_warmup_s;
+    }
     const std::int64_t now_ns = kEpochNs + static_cast<std::int64_t>(std::llround(t * 1e9));
 
     // Scripted events.
@@ -315,7 +323,10 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     }
     for (std::size_t b = 0; b < loop.busCount(); ++b) loop.bus(b).bus().wait_readable(2);
 
+    const bool count_allocations = options.allocation_count && t >= options.allocation_warmup_s;
+    const std::uint64_t before_tick = count_allocations ? options.allocation_count() : 0;
     loop.tick(now_ns, 0, false);
+    if (count_allocations) result.tick_allocations += options.allocation_count() - before_tick;
     loop.transitions().drain([&](const daemon::TransitionRecord& r) {
       result.transitions.push_back(std::to_string((r.t_ns - kEpochNs) * 1e-9) + ": " +
                                    toString(r.from) + " -> " + toString(r.to) + " (" +
@@ -337,7 +348,13 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     planner_active = active;
     if (active && publish_at < 0 && !solver_stalled && k % options.solve_every == 0) {
       daemon::Policy& slot = shared->policy.handoff.writeSlot();
+      const std::uint64_t before_plan = count_allocations ? options.allocation_count() : 0;
       const bool ok = planner.plan(*estimate, command, slot);
+      if (count_allocations) {
+        const std::uint64_t made = options.allocation_count() - before_plan;
+        result.plan_allocations += made;
+        if (made > 0) ++result.allocating_solves;
+      }
       result.solve_s.push_back(planner.stats().solve_s);
       ++result.solves;
       if (ok) {
@@ -396,7 +413,7 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     s.plan_violation = planner.stats().constraint_violation;
     s.plan_z_end = planner.solver().xs().back()[2];
     s.plan_gain = planner.solver().K().front().cwiseAbs().maxCoeff();
-    result.samples.push_back(s);
+    if (options.keep_every > 0 && k % options.keep_every == 0) result.samples.push_back(s);
     if (progress && k % options.progress_every == 0) progress(s);
   }
   for (std::size_t b = 0; b < simulation.bus_count(); ++b) {

@@ -14,6 +14,7 @@
 // and DDS (IMU samples and commands are handed over in process). The sim-labelled process
 // tests cover those with quadmpcd and quadmpc-sim as separate processes.
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -77,6 +78,14 @@ struct Options {
   // Blackout ticks with the trunk below this fraction of the standing height count as low
   // (Result::low_ticks; 0.42 × 0.2848 m ≈ 0.12 m on q12).
   double low_height_ratio = 0.42;
+  // Keep every n-th tick's Sample in Result::samples (an hour's soak would keep 3.6 million);
+  // 0: none (a soak that measures its own memory looks at them through progress()).
+  int keep_every = 1;
+  // When set: the calling thread's allocations so far (tests/support alloc_counter.hpp). Each
+  // control tick's and each solve's allocations from allocation_warmup_s on are then counted
+  // (Result::tick_allocations, plan_allocations): the real-time paths must make none.
+  std::function<std::uint64_t()> allocation_count;
+  double allocation_warmup_s = 2.0;
 };
 
 // One row per control tick.
@@ -121,6 +130,13 @@ struct Result {
   // implausible position jumps; frames on no motor's ID).
   std::uint64_t noise_corrupted = 0, noise_impostors = 0, noise_foreign = 0;
   std::uint64_t rejected_replies = 0, implausible_jumps = 0, foreign_frames = 0;
+  // Options::allocation_count: allocations in control ticks and in solves after the warm-up,
+  // and the solves that made any.
+  std::uint64_t tick_allocations = 0, plan_allocations = 0;
+  int allocating_solves = 0;
+  // All of each iteration after the warm-up (the simulator, the buses, the bookkeeping of
+  // Result and progress() too).
+  std::uint64_t loop_allocations = 0;
   int low_ticks = 0;                          // blackout ticks with the trunk below 0.12 m
   std::vector<std::string> transitions;       // "t: FROM -> TO (reason): text"
   std::vector<std::string> transition_names;  // "FROM -> TO (reason)", the same transitions

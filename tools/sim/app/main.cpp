@@ -44,6 +44,15 @@ int main(int argc, char** argv) {
                  s.steps, s.sim_time_s, s.wall_time_s,
                  s.wall_time_s > 0 ? s.sim_time_s / s.wall_time_s : 0.0, s.late_steps,
                  s.max_lateness_s * 1e3, s.pauses, s.paused_s);
+    for (const auto& [name, c] : s.buses)
+      std::fprintf(stderr,
+                   "quadmpc-sim: bus %s: %llu frames in, %llu replies sent, %llu lost in and %llu "
+                   "out by the loss model, %llu replies the bus refused\n",
+                   name.c_str(), static_cast<unsigned long long>(c.frames_in),
+                   static_cast<unsigned long long>(c.replies),
+                   static_cast<unsigned long long>(c.dropped_in),
+                   static_cast<unsigned long long>(c.dropped_out),
+                   static_cast<unsigned long long>(c.send_failures));
   } catch (const quadmpc::dds::SecurityError& e) {
     for (const auto& reason : e.reasons())
       std::fprintf(stderr, "quadmpc-sim: %s\n", reason.c_str());

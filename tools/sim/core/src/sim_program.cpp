@@ -207,6 +207,8 @@ RunSummary run_simulator(const SimOptions& options, const std::atomic<bool>& sto
     }
   }
   summary.steps = k;
+  for (std::size_t b = 0; b < sim.bus_count(); ++b)
+    summary.buses.emplace_back(sim.bus_name(b), sim.bus_counters(b));
   summary.sim_time_s = sim.time();
   summary.wall_time_s = static_cast<double>(clock_ns(CLOCK_MONOTONIC) - epoch_ns) * 1e-9;
   if (csv) csv->flush();

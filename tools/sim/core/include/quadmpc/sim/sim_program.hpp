@@ -5,7 +5,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "quadmpc/sim/simulation.hpp"
 
 namespace quadmpc::sim {
 
@@ -47,6 +50,7 @@ struct RunSummary {
   double max_lateness_s = 0.0;  // the worst of them
   long long pauses = 0;         // stalls beyond max_catch_up_s, during which the world paused
   double paused_s = 0.0;        // their total
+  std::vector<std::pair<std::string, BusCounters>> buses;  // each bus's frames, by name
 };
 
 // Runs until the duration, the scenario's end, or `stop` turns true (signal handlers set it).

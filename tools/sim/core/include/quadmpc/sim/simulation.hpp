@@ -108,6 +108,7 @@ class Simulation {
   const can::MotorEmulator& motor(std::size_t i) const { return motors_[i].emulator; }
   std::size_t bus_count() const { return buses_.size(); }
   const BusCounters& bus_counters(std::size_t bus) const { return buses_[bus].counters; }
+  const std::string& bus_name(std::size_t bus) const { return buses_[bus].name; }
   int bus_native_handle(std::size_t bus) const { return buses_[bus].bus->native_handle(); }
 
   // Disturbances, for scenarios and tests.
