@@ -127,8 +127,9 @@ class DaemonSimSession : public ::testing::Test {
   std::unique_ptr<Child> startSim(const std::string& scenario = "") {
     // Real-time priority below the daemon's threads: the simulated robot keeps time even when
     // the machine is busy (where permitted; otherwise it says so and runs normally).
-    std::vector<std::string> argv = {QUADMPC_SIM_PROGRAM, "--config", config(), "--duration", "60",
-                                     "--priority",        "50"};
+    std::vector<std::string> argv = {
+        QUADMPC_SIM_PROGRAM, "--config", config(), "--duration", std::to_string(sim_duration_s_),
+        "--priority",        "50"};
     if (!scenario.empty()) {
       const auto path = (dir_ / "scenario.yaml").string();
       std::ofstream(path) << scenario;
@@ -286,6 +287,7 @@ class DaemonSimSession : public ::testing::Test {
                                 kModeStand = 3, kModeLocomote = 4, kModeSitDown = 5, kModeFault = 6;
 
   std::string robot_, age_limit_s_;
+  int sim_duration_s_ = 60;  // the simulator stops by itself after this (a test's safety net)
   // A test's own: quadmpcd --set KEY=VALUE settings, and text replacements in the config both
   // programs read (set before config() is first called).
   std::vector<std::string> daemon_settings_;

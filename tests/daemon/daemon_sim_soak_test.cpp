@@ -46,6 +46,7 @@ class DaemonWithSimSoak : public quadmpc::test::DaemonSimSession {
 
 TEST_F(DaemonWithSimSoak, FifteenMinutesOfGaitsWithFlatMemoryBoundedLogsAndEveryFrameCounted) {
   const double duration = soakSeconds();
+  sim_duration_s_ = static_cast<int>(duration) + 120;
   auto sim = startSim();
   ASSERT_TRUE(waitFor([&] { return have_truth_; }, 30s)) << sim->output();
   auto daemon = startDaemon();
