@@ -24,9 +24,14 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <time.h>
+
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -198,6 +203,54 @@ double expectedPlaybackStretch(ReplayClock clock) {
   return onVcan() && clock == ReplayClock::kWall ? 5.0 : 1.0;
 }
 
+// Inside the VM only, with QUADMPC_REPLAY_REALTIME_JUMPS=1 (issue 18, host faults: "a
+// CLOCK_REALTIME jump must change nothing"): while the log plays, the VM's wall clock jumps an
+// hour ahead and back every 200 ms (an NTP step, an operator's `date -s`). Every limit of the
+// daemon runs on CLOCK_MONOTONIC or the log's time, so the checks must pass unchanged. Setting
+// the clock needs root, and it is the VM's own clock, not the host's.
+class RealtimeJumps {
+ public:
+  RealtimeJumps() {
+    const char* on = std::getenv("QUADMPC_REPLAY_REALTIME_JUMPS");
+    if (!onVcan() || on == nullptr || std::string(on) != "1") return;
+    thread_ = std::thread([this] {
+      bool ahead = false;
+      while (!done_.load()) {
+        timespec now{};
+        clock_gettime(CLOCK_REALTIME, &now);
+        now.tv_sec += ahead ? -3600 : 3600;
+        if (clock_settime(CLOCK_REALTIME, &now) != 0) {
+          std::printf("realtime jumps: clock_settime failed: %s\n", std::strerror(errno));
+          return;
+        }
+        ahead = !ahead;
+        ++count_;
+        std::this_thread::sleep_for(200ms);
+      }
+      if (ahead) {  // back to where it was
+        timespec now{};
+        clock_gettime(CLOCK_REALTIME, &now);
+        now.tv_sec -= 3600;
+        clock_settime(CLOCK_REALTIME, &now);
+      }
+    });
+  }
+  ~RealtimeJumps() { stop(); }
+  void stop() {
+    done_.store(true);
+    if (!thread_.joinable()) return;
+    thread_.join();
+    std::printf("realtime jumps: the wall clock jumped %d times by an hour during the playback\n",
+                count_.load());
+    EXPECT_GT(count_.load(), 4) << "the clock did not jump";
+  }
+
+ private:
+  std::thread thread_;
+  std::atomic<bool> done_{false};
+  std::atomic<int> count_{0};
+};
+
 // What one replay left behind: the daemon's log and control.csv, and how long the playing took.
 struct ReplayRun {
   std::string daemon_log;
@@ -236,7 +289,9 @@ void runReplay(const fs::path& log, const fs::path& dir, ReplayClock clock, doub
   }
   const std::string play = playerCommand(clock == ReplayClock::kLog ? clockedLog(log) : log, speed);
   const auto play_start = std::chrono::steady_clock::now();
+  RealtimeJumps jumps;
   ASSERT_EQ(std::system(play.c_str()), 0) << play;
+  jumps.stop();
   run.play_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - play_start).count();
   std::this_thread::sleep_for(300ms);
   daemon.signal(SIGINT);

@@ -45,4 +45,13 @@ if(TARGET quadmpc-canlog)  # replay_test is defined in tests/replay, after this 
   set_tests_properties(replay_vm.fixtures_through_vcan_with_canplayer PROPERTIES
     LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK qemu_vm RUN_SERIAL TRUE
     ENVIRONMENT "QUADMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};QUADMPC_REPLAY_TRANSPORT=vcan")
+  # A CLOCK_REALTIME jump must change nothing (issue 18, host faults): the trot and the motor
+  # timeout replayed while the VM's wall clock jumps an hour ahead and back every 200 ms.
+  add_test(NAME replay_vm.realtime_clock_jumps_change_nothing
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm-run --workdir ${CMAKE_CURRENT_BINARY_DIR}/vm-clock
+      --timeout 600 -- $<TARGET_FILE:replay_test>
+      --gtest_filter=Fixtures/Replay.DecodesEstimatesAndReactsAsExpected/motor_timeout_log_clock:Fixtures/Replay.DecodesEstimatesAndReactsAsExpected/trot_log_clock)
+  set_tests_properties(replay_vm.realtime_clock_jumps_change_nothing PROPERTIES
+    LABELS "vm;faults" SKIP_RETURN_CODE 77 TIMEOUT 700 RESOURCE_LOCK qemu_vm
+    ENVIRONMENT "QUADMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};QUADMPC_REPLAY_TRANSPORT=vcan;QUADMPC_REPLAY_REALTIME_JUMPS=1")
 endif()
