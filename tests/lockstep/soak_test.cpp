@@ -5,6 +5,7 @@
 // after the warm-up (none allowed), CAN frames the daemon sent that the simulator never took
 // (none), and that the robot never damped or fell. QUADMPC_SOAK_S shortens it (e.g. 300).
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -78,8 +79,12 @@ TEST(LockstepSoak, AnHourOfGaitsTurnsAndPushesWithFlatMemoryAndNoAllocation) {
     forward += s.velocity.x() * 0.1;
     if (samples % 600 == 1) {  // every simulated minute
       rss.push_back(residentMb());
-      std::printf("t %6.0f s: resident %.1f MB, state %d, z %.3f m, %.0f m walked\n", s.t,
-                  rss.back(), s.state, s.position.z(), forward);
+      const struct mallinfo2 heap = mallinfo2();
+      std::printf(
+          "t %6.0f s: resident %.1f MB (heap in use %.2f MB, free %.2f MB), state %d, "
+          "z %.3f m, %.0f m walked\n",
+          s.t, rss.back(), static_cast<double>(heap.uordblks + heap.hblkhd) / 1048576.0,
+          static_cast<double>(heap.fordblks) / 1048576.0, s.state, s.position.z(), forward);
       std::fflush(stdout);
     }
   });
@@ -91,8 +96,9 @@ TEST(LockstepSoak, AnHourOfGaitsTurnsAndPushesWithFlatMemoryAndNoAllocation) {
   // After the first simulated minute (the first sample is before the solver's first solve).
   const double rss_first = rss.size() > 2 ? rss[1] : rss.front();
   const double rss_max = *std::max_element(rss.begin(), rss.end());
-  // The run keeps one solve time per solve (8 bytes, 100 a second): allowed to grow by that.
-  const double solve_times_mb = static_cast<double>(r.solve_s.capacity()) * 8.0 / 1048576.0;
+  // The run keeps one solve time per solve (8 bytes, 100 a second, in one buffer reserved at the
+  // start): its pages become resident as they fill, and the memory may grow by that.
+  const double solve_times_mb = static_cast<double>(r.solve_s.size()) * 8.0 / 1048576.0;
   std::printf(
       "soak %.0f s simulated: %d solves (median %.2f ms, max %.2f ms), %d failed; tick "
       "allocations %llu, solve allocations %llu in %d solves (every iteration: %llu); CAN frames "

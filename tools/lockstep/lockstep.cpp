@@ -202,6 +202,9 @@ Result run(const Options& options, const std::function<void(const Sample&)>& pro
     for (int j = 0; j < model->nj(); ++j)
       if (model->joint_names[j] == m.joint) joint_of_motor.push_back(j);
   }
+  // Once: grown by doubling, an hour's solve times would leave their old buffers behind as
+  // freed heap (glibc keeps them), which a soak would read as growth.
+  result.solve_s.reserve(static_cast<std::size_t>(ticks / std::max(1, options.solve_every)) + 1);
   std::uint64_t loop_start = 0;  // allocations before this iteration (Options::allocation_count)
   bool loop_counted = false;
   for (int k = 0; k < ticks; ++k) {
