@@ -71,23 +71,29 @@ TEST_F(DaemonWithSimSoak, FifteenMinutesOfGaitsWithFlatMemoryBoundedLogsAndEvery
         {{"--gait", "trot", "--vx", "0.4", "--duration", "20"}, 20},
         {{"--gait", "trot", "--vx", "0.25", "--yaw", "0.5", "--duration", "15"}, 15},
         {{"--gait", "walk", "--vx", "0.2", "--duration", "15"}, 15}};
-    for (const auto& [args, seconds] : script) {
-      auto walker = walk(args);
-      const auto part = record(std::chrono::seconds(seconds), kModeLocomote);
-      // The first second is the hand-over from STAND (or the previous gait).
-      for (const auto& s : part) z_min = std::min(z_min, s.z);
-      walker->wait(10s);
-      if (mode_ == kModeDamping || mode_ == kModeFault) {
+    // Each part: its command in force first (the previous walker's lease passes when it
+    // leaves), then recorded in its mode until it ends.
+    const auto part = [&](std::uint8_t mode, int seconds) {
+      if (!waitFor([&] { return mode_ == mode; }, 5s)) {
+        left = true;
+        left_why = "mode " + std::to_string(mode_) + " instead of " + std::to_string(mode) + ": " +
+                   reasons_;
+        return;
+      }
+      const auto samples = record(std::chrono::seconds(seconds), mode);
+      for (const auto& s : samples) z_min = std::min(z_min, s.z);
+      if (left_mode_ && (mode_ == kModeDamping || mode_ == kModeFault)) {
         left = true;
         left_why = reasons_;
       }
+    };
+    for (const auto& [args, seconds] : script) {
+      auto walker = walk(args);
+      part(kModeLocomote, seconds - 1);
+      walker->wait(std::chrono::seconds(10));
     }
     EXPECT_EQ(ctl({"stand"}), 0);
-    record(10s, kModeStand);
-    if (mode_ == kModeDamping || mode_ == kModeFault) {
-      left = true;
-      left_why = reasons_;
-    }
+    part(kModeStand, 9);
     if (left) break;
     ++minute;
   }
