@@ -129,7 +129,7 @@ TEST(QuadmpcdFootprint, ThreadsRunOnTheirConfiguredStacksAndTheLockedProcessFits
   // A few looks: a thread that is running at the moment shows no stack pointer.
   std::map<std::string, unsigned long> largest;
   std::size_t threads = 0;
-  for (int look = 0; look < 5; ++look) {
+  for (int look = 0; look < 10; ++look) {
     const auto stacks = threadStacks(daemon.pid());
     threads = std::max(threads, stacks.size());
     for (const auto& [name, kb] : stacks) largest[name] = std::max(largest[name], kb);
@@ -140,6 +140,9 @@ TEST(QuadmpcdFootprint, ThreadsRunOnTheirConfiguredStacksAndTheLockedProcessFits
   daemon.signal(SIGTERM);
   EXPECT_EQ(daemon.wait(30s), 0) << daemon.output();
 
+  unsigned long seen = 0;
+  for (const auto& [name, kb] : largest) seen = std::max(seen, kb);
+  if (seen == 0) GTEST_SKIP() << "/proc/PID/task/*/syscall gave no stack pointer here";
   std::printf("%zu threads; resident %ld kB (%s)\n", threads, rss_kb,
               locked ? "memory locked" : "mlockall refused here");
   for (const auto& [name, kb] : largest)
