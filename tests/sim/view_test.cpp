@@ -211,7 +211,15 @@ TEST_F(SimView, WithoutADisplayItSaysSoInOneLineAndRunsHeadless) {
             std::string::npos)
       << said;
   EXPECT_NE(said.find("1000 steps"), std::string::npos) << said;
-  EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 2) << said;  // that line and the summary
+  // That line and the summary, besides the summary's line per bus (4 on q12).
+  std::size_t lines = 0, bus_lines = 0;
+  std::istringstream in(said);
+  for (std::string line; std::getline(in, line);) {
+    ++lines;
+    bus_lines += line.rfind("quadmpc-sim: bus ", 0) == 0;
+  }
+  EXPECT_EQ(bus_lines, 4u) << said;
+  EXPECT_EQ(lines - bus_lines, 2u) << said;
 }
 
 }  // namespace
