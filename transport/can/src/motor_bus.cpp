@@ -76,7 +76,9 @@ std::size_t MotorBus::poll_feedback(std::int64_t now_ns) noexcept {
 }
 
 std::size_t MotorBus::poll_feedback_to_clock(std::int64_t target_us) noexcept {
-  return drain(target_us, target_us * 1000);
+  // Before the first clock frame the target is kNoReplayClock (take up to any clock frame), and
+  // there is no time yet to check a reply's plausibility against (nor one to scale by 1000).
+  return drain(target_us, target_us == kNoReplayClock ? kNoPollTime : target_us * 1000);
 }
 
 std::size_t MotorBus::drain(std::int64_t stop_at_clock_us, std::int64_t now_ns) noexcept {
